@@ -1,0 +1,32 @@
+# Build helpers shared by engine/, plugins/ and tests/.
+
+# periskin_add_gtest(NAME name SOURCES ... [LIBS ...] [LABELS unit|slow])
+# One GoogleTest executable; its cases are discovered into CTest with the labels.
+function(periskin_add_gtest)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT PERISKIN_BUILD_TESTS)
+    return()
+  endif()
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} periskin_test_support GTest::gtest_main)
+  gtest_discover_tests(${T_NAME}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# periskin_add_plugin(NAME name SOURCES ... [LIBS ...])
+# An in-tree plugin: an OBJECT library whose registration (PERISKIN_PLUGIN) lands in the
+# static registry of every program that links periskin_builtin_plugins.
+set_property(GLOBAL PROPERTY PERISKIN_BUILTIN_PLUGINS "")
+function(periskin_add_plugin)
+  cmake_parse_arguments(P "" "NAME" "SOURCES;LIBS" ${ARGN})
+  set(target periskin_plugin_${P_NAME})
+  add_library(${target} OBJECT ${P_SOURCES})
+  target_link_libraries(${target} PUBLIC periskin ${P_LIBS})
+  target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR})
+  set_property(GLOBAL APPEND PROPERTY PERISKIN_BUILTIN_PLUGINS ${target})
+endfunction()

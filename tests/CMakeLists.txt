@@ -1,0 +1,1 @@
+# Cross-cutting integration tests (see engine/*/test for unit tests).

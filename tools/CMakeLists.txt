@@ -1,0 +1,1 @@
+# tools: the periskin CLI and benchmarks
