@@ -30,3 +30,8 @@ function(periskin_add_plugin)
   target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR})
   set_property(GLOBAL APPEND PROPERTY PERISKIN_BUILTIN_PLUGINS ${target})
 endfunction()
+
+# Libraries the `periskin` CLI links (a plugin folder's support library whose subcommand
+# lives in tools/periskin/<name>_command.cpp): set_property(GLOBAL APPEND PROPERTY
+# PERISKIN_CLI_LIBS my_library)
+set_property(GLOBAL PROPERTY PERISKIN_CLI_LIBS "")

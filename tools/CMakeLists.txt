@@ -1,1 +1,2 @@
 # tools: the periskin CLI and benchmarks
+add_subdirectory(periskin)
