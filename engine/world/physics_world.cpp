@@ -1,0 +1,328 @@
+#include "engine/world/physics_world.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <map>
+
+#include "engine/core/error.h"
+
+namespace periskin::world {
+
+namespace {
+
+btVector3 to_bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+Vec3 from_bt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+btTransform to_bt(const Pose& X) {
+  const Mat3& R = X.linear();
+  btMatrix3x3 m(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
+  return btTransform(m, to_bt(X.translation()));
+}
+
+Pose from_bt(const btTransform& T) {
+  const btMatrix3x3& m = T.getBasis();
+  Mat3 R;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R(i, j) = m[i][j];
+  }
+  return make_pose(from_bt(T.getOrigin()), R);
+}
+
+// Collision margin of boxes and cylinders: Bullet rounds their edges by the margin (default
+// 4 cm, far too much for hand-sized objects); spheres and capsules are exact anyway.
+constexpr double kShapeMargin = 0.0005;
+
+std::unique_ptr<btCollisionShape> make_shape(const ShapeSpec& s) {
+  switch (s.type) {
+    case ShapeType::kSphere: return std::make_unique<btSphereShape>(s.radius);
+    case ShapeType::kBox: {
+      auto box = std::make_unique<btBoxShape>(to_bt(s.size * 0.5));
+      box->setMargin(kShapeMargin);
+      return box;
+    }
+    case ShapeType::kCylinder: {
+      auto c = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length * 0.5));
+      c->setMargin(kShapeMargin);
+      return c;
+    }
+    case ShapeType::kCapsule: return std::make_unique<btCapsuleShapeZ>(s.radius, s.length);
+  }
+  throw core::Error("unknown shape");
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  struct Entry {
+    BodyInfo info;
+    btCollisionObject* object = nullptr;  // owned here for objects, elsewhere for robot links
+    std::unique_ptr<btRigidBody> rigid;
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btDefaultMotionState> motion_state;
+    // Kinematic bodies: commanded twist, and a pose set for the end of the next step.
+    Vec3 v_cmd = Vec3::Zero();
+    Vec3 w_cmd = Vec3::Zero();
+    std::optional<Pose> pose_target;
+    // Forces for the next step: (f_W, point relative to the centre of mass), applied in
+    // every substep (Bullet clears forces after each of its steps).
+    std::vector<std::pair<btVector3, btVector3>> forces;
+  };
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::map<BodyId, Entry> bodies;
+  std::map<std::string, BodyId> by_name;
+  BodyId next_id = 0;
+
+  Entry& entry(BodyId id) {
+    auto it = bodies.find(id);
+    if (it == bodies.end()) throw core::Error("unknown body id " + std::to_string(id));
+    return it->second;
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const PhysicsSpec& spec) : spec_(spec), impl_(std::make_unique<Impl>()) {
+  impl_->world.setGravity(to_bt(spec.gravity));
+  impl_->world.getSolverInfo().m_numIterations = spec.solver_iterations;
+  // Deterministic solver order (no randomised constraint order).
+  impl_->world.getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  for (auto& [id, e] : impl_->bodies) {
+    if (e.rigid) impl_->world.removeRigidBody(e.rigid.get());
+  }
+}
+
+btMultiBodyDynamicsWorld& PhysicsWorld::bullet_world() { return impl_->world; }
+
+BodyId PhysicsWorld::add_object(const ObjectSpec& spec) {
+  if (impl_->by_name.count(spec.name)) {
+    throw core::InputError("object name '" + spec.name + "' is already taken");
+  }
+  Impl::Entry e;
+  e.info.name = spec.name;
+  e.info.kind = BodyKind::kObject;
+  e.info.motion = spec.motion;
+  e.info.shape = spec.shape;
+  e.info.rgba = spec.rgba;
+  e.info.stimulus = spec.stimulus;
+  e.shape = make_shape(spec.shape);
+  const double mass = spec.motion == Motion::kDynamic ? spec.mass : 0.0;
+  btVector3 inertia(0, 0, 0);
+  if (mass > 0.0) e.shape->calculateLocalInertia(mass, inertia);
+  e.motion_state = std::make_unique<btDefaultMotionState>(to_bt(spec.X_WB));
+  btRigidBody::btRigidBodyConstructionInfo ci(mass, e.motion_state.get(), e.shape.get(), inertia);
+  ci.m_friction = spec.friction;
+  ci.m_restitution = spec.restitution;
+  ci.m_rollingFriction = spec.rolling_friction;
+  ci.m_spinningFriction = spec.rolling_friction;
+  e.rigid = std::make_unique<btRigidBody>(ci);
+  if (spec.motion == Motion::kKinematic) {
+    e.rigid->setCollisionFlags(e.rigid->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    e.v_cmd = spec.v_WB;
+    e.w_cmd = spec.w_WB;
+  } else if (spec.motion == Motion::kDynamic) {
+    e.rigid->setLinearVelocity(to_bt(spec.v_WB));
+    e.rigid->setAngularVelocity(to_bt(spec.w_WB));
+  }
+  // Bodies never sleep: sleeping would make results depend on thresholds, not physics.
+  e.rigid->setActivationState(DISABLE_DEACTIVATION);
+  e.object = e.rigid.get();
+  const BodyId id = impl_->next_id++;
+  e.info.id = id;
+  e.object->setUserIndex(id);
+  impl_->world.addRigidBody(e.rigid.get());
+  impl_->by_name[spec.name] = id;
+  impl_->bodies.emplace(id, std::move(e));
+  return id;
+}
+
+BodyId PhysicsWorld::register_body(btCollisionObject* object, BodyInfo info) {
+  if (impl_->by_name.count(info.name)) {
+    throw core::InputError("body name '" + info.name + "' is already taken");
+  }
+  Impl::Entry e;
+  const BodyId id = impl_->next_id++;
+  info.id = id;
+  e.info = std::move(info);
+  e.object = object;
+  object->setUserIndex(id);
+  impl_->by_name[e.info.name] = id;
+  impl_->bodies.emplace(id, std::move(e));
+  return id;
+}
+
+std::optional<BodyId> PhysicsWorld::body_of(const btCollisionObject* object) const {
+  const int id = object->getUserIndex();
+  if (id >= 0 && impl_->bodies.count(id) && impl_->bodies.at(id).object == object) return id;
+  return std::nullopt;
+}
+
+void PhysicsWorld::remove_body(BodyId id) {
+  auto& e = impl_->entry(id);
+  if (e.info.kind != BodyKind::kObject) throw core::Error("robot links cannot be removed");
+  impl_->world.removeRigidBody(e.rigid.get());
+  impl_->by_name.erase(e.info.name);
+  impl_->bodies.erase(id);
+}
+
+std::vector<BodyId> PhysicsWorld::body_ids() const {
+  std::vector<BodyId> out;
+  out.reserve(impl_->bodies.size());
+  for (const auto& [id, e] : impl_->bodies) out.push_back(id);
+  return out;
+}
+
+bool PhysicsWorld::exists(BodyId id) const { return impl_->bodies.count(id) > 0; }
+
+const BodyInfo& PhysicsWorld::info(BodyId id) const { return impl_->entry(id).info; }
+
+std::optional<BodyId> PhysicsWorld::find(const std::string& name) const {
+  auto it = impl_->by_name.find(name);
+  if (it == impl_->by_name.end()) return std::nullopt;
+  return it->second;
+}
+
+Pose PhysicsWorld::pose(BodyId id) const {
+  const auto& e = impl_->entry(id);
+  return from_bt(e.object->getWorldTransform());
+}
+
+Vec3 PhysicsWorld::linear_velocity(BodyId id) const {
+  const auto& e = impl_->entry(id);
+  if (e.rigid) return from_bt(e.rigid->getLinearVelocity());
+  return from_bt(e.object->getInterpolationLinearVelocity());
+}
+
+Vec3 PhysicsWorld::angular_velocity(BodyId id) const {
+  const auto& e = impl_->entry(id);
+  if (e.rigid) return from_bt(e.rigid->getAngularVelocity());
+  return from_bt(e.object->getInterpolationAngularVelocity());
+}
+
+void PhysicsWorld::set_pose(BodyId id, const Pose& X_WB) {
+  auto& e = impl_->entry(id);
+  if (!e.rigid) throw core::Error("set_pose: '" + e.info.name + "' is not an object");
+  if (e.info.motion == Motion::kKinematic) {
+    e.pose_target = X_WB;
+  } else {
+    e.rigid->setWorldTransform(to_bt(X_WB));
+    e.motion_state->setWorldTransform(to_bt(X_WB));
+    e.rigid->setInterpolationWorldTransform(to_bt(X_WB));
+  }
+}
+
+void PhysicsWorld::set_velocity(BodyId id, const Vec3& v_WB, const Vec3& w_WB) {
+  auto& e = impl_->entry(id);
+  if (!e.rigid) throw core::Error("set_velocity: '" + e.info.name + "' is not an object");
+  if (e.info.motion == Motion::kKinematic) {
+    e.v_cmd = v_WB;
+    e.w_cmd = w_WB;
+  } else if (e.info.motion == Motion::kDynamic) {
+    e.rigid->setLinearVelocity(to_bt(v_WB));
+    e.rigid->setAngularVelocity(to_bt(w_WB));
+  }
+}
+
+void PhysicsWorld::apply_force(BodyId id, const Vec3& f_W, const Vec3& p_W) {
+  auto& e = impl_->entry(id);
+  if (!e.rigid || e.info.motion != Motion::kDynamic) return;
+  e.forces.emplace_back(to_bt(f_W), to_bt(p_W) - e.rigid->getCenterOfMassPosition());
+}
+
+void PhysicsWorld::step() {
+  const double h = spec_.time_step / spec_.substeps;
+  // Kinematic bodies: start and end pose of this step.
+  struct KinematicMove {
+    Impl::Entry* e;
+    Pose X0, X1;
+  };
+  std::vector<KinematicMove> moves;
+  for (auto& [id, e] : impl_->bodies) {
+    if (!e.rigid || e.info.motion != Motion::kKinematic) continue;
+    const Pose X0 = from_bt(e.rigid->getWorldTransform());
+    Pose X1 = X0;
+    if (e.pose_target) {
+      X1 = *e.pose_target;
+      e.pose_target.reset();
+    } else {
+      X1.translation() += e.v_cmd * spec_.time_step;
+      const double angle = e.w_cmd.norm() * spec_.time_step;
+      if (angle > 0.0) {
+        X1.linear() = Eigen::AngleAxisd(angle, e.w_cmd.normalized()).toRotationMatrix() * X0.linear();
+      }
+    }
+    moves.push_back({&e, X0, X1});
+  }
+  for (int s = 1; s <= spec_.substeps; ++s) {
+    const double f = static_cast<double>(s) / spec_.substeps;
+    for (auto& m : moves) {
+      Pose X = m.X0;
+      X.translation() = (1.0 - f) * m.X0.translation() + f * m.X1.translation();
+      X.linear() = Quat(m.X0.linear()).slerp(f, Quat(m.X1.linear())).toRotationMatrix();
+      m.e->motion_state->setWorldTransform(to_bt(X));
+    }
+    for (auto& [id, e] : impl_->bodies) {
+      for (const auto& [f, rel] : e.forces) e.rigid->applyForce(f, rel);
+    }
+    // maxSubSteps = 0: exactly one Bullet step of length h (no accumulator rounding).
+    impl_->world.stepSimulation(h, 0, h);
+  }
+  for (auto& [id, e] : impl_->bodies) e.forces.clear();
+  ++step_count_;
+
+  // Contacts, in dispatcher manifold order (deterministic for a deterministic world).
+  contacts_.clear();
+  const int n = impl_->dispatcher.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* mf = impl_->dispatcher.getManifoldByIndexInternal(i);
+    const auto a = body_of(mf->getBody0());
+    const auto b = body_of(mf->getBody1());
+    if (!a || !b) continue;
+    for (int k = 0; k < mf->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = mf->getContactPoint(k);
+      if (pt.getDistance() > spec_.contact_report_distance) continue;
+      ContactPoint c;
+      c.a = *a;
+      c.b = *b;
+      c.p_W = from_bt(pt.getPositionWorldOnB());
+      c.n_W = from_bt(pt.m_normalWorldOnB);
+      c.depth = std::max(0.0, -static_cast<double>(pt.getDistance()));
+      c.impulse = pt.getAppliedImpulse();
+      contacts_.push_back(c);
+    }
+  }
+}
+
+RayHit PhysicsWorld::ray_cast(const Vec3& from, const Vec3& to, BodyId ignore) const {
+  struct Callback : btCollisionWorld::ClosestRayResultCallback {
+    Callback(const btVector3& f, const btVector3& t, int ig) : ClosestRayResultCallback(f, t), ignore(ig) {}
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+      if (ignore >= 0 && obj->getUserIndex() == ignore) return false;
+      return ClosestRayResultCallback::needsCollision(proxy);
+    }
+    int ignore;
+  };
+  Callback cb(to_bt(from), to_bt(to), ignore);
+  impl_->world.rayTest(cb.m_rayFromWorld, cb.m_rayToWorld, cb);
+  RayHit hit;
+  if (!cb.hasHit()) return hit;
+  const auto id = body_of(cb.m_collisionObject);
+  if (!id) return hit;
+  hit.hit = true;
+  hit.body = *id;
+  hit.distance = cb.m_closestHitFraction * (to - from).norm();
+  hit.p_W = from_bt(cb.m_hitPointWorld);
+  hit.n_W = from_bt(cb.m_hitNormalWorld);
+  return hit;
+}
+
+}  // namespace periskin::world

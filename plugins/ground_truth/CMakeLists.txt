@@ -1,0 +1,1 @@
+periskin_add_plugin(NAME ground_truth SOURCES ground_truth_plugin.cpp)

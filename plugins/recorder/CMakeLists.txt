@@ -1,0 +1,1 @@
+periskin_add_plugin(NAME recorder SOURCES recorder_plugin.cpp replay_plugin.cpp)

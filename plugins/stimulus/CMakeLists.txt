@@ -1,0 +1,1 @@
+periskin_add_plugin(NAME stimulus SOURCES drop_stimulus.cpp)
