@@ -52,3 +52,5 @@ add_subdirectory(tools)
 if(PERISKIN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+periskin_finalize_plugins()

@@ -12,6 +12,7 @@ function(periskin_add_gtest)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} periskin_test_support GTest::gtest_main)
+  periskin_link_builtin_plugins(${T_NAME})
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
@@ -35,3 +36,19 @@ endfunction()
 # lives in tools/periskin/<name>_command.cpp): set_property(GLOBAL APPEND PROPERTY
 # PERISKIN_CLI_LIBS my_library)
 set_property(GLOBAL PROPERTY PERISKIN_CLI_LIBS "")
+
+# Targets that need every in-tree plugin linked in (the CLI, tests that run worlds). Plugin
+# folders are added after engine/, so the linking happens at the end of the top-level
+# CMakeLists.txt, in periskin_finalize_plugins().
+set_property(GLOBAL PROPERTY PERISKIN_PLUGIN_CONSUMERS "")
+function(periskin_link_builtin_plugins target)
+  set_property(GLOBAL APPEND PROPERTY PERISKIN_PLUGIN_CONSUMERS ${target})
+endfunction()
+
+function(periskin_finalize_plugins)
+  get_property(plugins GLOBAL PROPERTY PERISKIN_BUILTIN_PLUGINS)
+  get_property(consumers GLOBAL PROPERTY PERISKIN_PLUGIN_CONSUMERS)
+  foreach(t ${consumers})
+    target_link_libraries(${t} PRIVATE ${plugins})
+  endforeach()
+endfunction()

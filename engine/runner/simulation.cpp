@@ -60,15 +60,34 @@ Simulation::Simulation(world::WorldSpec spec, fs::path output_dir)
     return a->spec->priority < b->spec->priority;
   });
 
+  // Errors a plugin raises about its input get the position of its block, unless they are
+  // already located in the world file (a parameter).
+  auto located = [this](const Instance& inst, const core::InputError& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(spec_.file.string() + ":", 0) == 0) return core::InputError(msg);
+    const size_t index = static_cast<size_t>(&inst - instances_.data());
+    return core::InputError(core::location_prefix(spec_.file.string(), inst.spec->line,
+                                                  inst.spec->column) +
+                            "plugins[" + std::to_string(index) + "] (" + inst.spec->name +
+                            "): " + msg);
+  };
   bus_.set_clock(0, 0.0);
   for (auto& inst : instances_) {
     plugin::ConfigureContext ctx(inst.spec->name, bus_, inst.params, *world_, spec_, output_dir_,
                                  inst.schedule.rate_hz());
-    inst.plugin->configure(ctx);
+    try {
+      inst.plugin->configure(ctx);
+    } catch (const core::InputError& e) {
+      throw located(inst, e);
+    }
   }
   for (auto* inst : order_) {
     plugin::ResetContext ctx(inst->spec->name, bus_, *world_);
-    inst->plugin->reset(ctx);
+    try {
+      inst->plugin->reset(ctx);
+    } catch (const core::InputError& e) {
+      throw located(*inst, e);
+    }
   }
 }
 

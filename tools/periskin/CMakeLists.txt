@@ -3,8 +3,7 @@
 file(GLOB periskin_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(periskin_cli ${periskin_cli_sources})
 set_target_properties(periskin_cli PROPERTIES OUTPUT_NAME periskin)
-get_property(builtin_plugins GLOBAL PROPERTY PERISKIN_BUILTIN_PLUGINS)
 get_property(cli_libs GLOBAL PROPERTY PERISKIN_CLI_LIBS)
-target_link_libraries(periskin_cli PRIVATE periskin CLI11::CLI11 ${builtin_plugins}
-  ${cli_libs})
+target_link_libraries(periskin_cli PRIVATE periskin CLI11::CLI11 ${cli_libs})
+periskin_link_builtin_plugins(periskin_cli)
 target_include_directories(periskin_cli PRIVATE ${CMAKE_SOURCE_DIR})
