@@ -30,6 +30,7 @@ find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/periskin_helpers.cmake)
+include(cmake/periskin_plugin.cmake)
 
 if(PERISKIN_BUILD_TESTS)
   find_package(GTest REQUIRED)

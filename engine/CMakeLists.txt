@@ -33,3 +33,18 @@ foreach(area_dir ${periskin_engine_areas})
     endif()
   endif()
 endforeach()
+
+# Package for out-of-tree plugins: usable from the build tree (periskin_DIR=<build>) and
+# after `cmake --install`.
+export(TARGETS periskin NAMESPACE periskin:: FILE ${CMAKE_BINARY_DIR}/periskinTargets.cmake)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/periskinConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/periskinConfig.cmake @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/periskin_plugin.cmake
+  ${CMAKE_BINARY_DIR}/periskin_plugin.cmake COPYONLY)
+include(GNUInstallDirs)
+install(TARGETS periskin EXPORT periskinTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/engine/ DESTINATION include/engine
+  FILES_MATCHING PATTERN "*.h" PATTERN "test" EXCLUDE)
+install(EXPORT periskinTargets NAMESPACE periskin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/periskin)
+install(FILES ${CMAKE_BINARY_DIR}/periskinConfig.cmake ${CMAKE_SOURCE_DIR}/cmake/periskin_plugin.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/periskin)
