@@ -11,7 +11,8 @@ target_include_directories(periskin PUBLIC
 target_link_libraries(periskin
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt yaml-cpp
   PRIVATE PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(periskin PRIVATE BT_USE_DOUBLE_PRECISION)
+target_compile_definitions(periskin PRIVATE BT_USE_DOUBLE_PRECISION
+  PERISKIN_SOURCE_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 set_target_properties(periskin PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 file(GLOB periskin_engine_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

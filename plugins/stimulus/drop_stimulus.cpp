@@ -14,7 +14,9 @@
 //   rest_speed    double m/s  below this speed for 0.1 s = at rest [0, 10]     (0.01)
 //   stimulus      bool       mark the spheres as skin stimuli                  (true)
 // Topics out: stimulus/events (msgs::ObjectEvent: "released", "rested").
-// Output: <out>/<instance>_drops.csv (name,t_release,x0,y0,z0,t_rest,x,y,z).
+// Output: <out>/<instance>_drops.csv (name,t_release,x0,y0,z0,t_rest,x,y,z),
+//         <out>/<instance>_heights.csv (t,name,z: every sphere's height at 100 Hz) and its
+//         plot <out>/<instance>_heights.png.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -22,6 +24,7 @@
 #include "engine/bus/msgs/object_event.h"
 #include "engine/core/atomic_file.h"
 #include "engine/plugin/registry.h"
+#include "engine/runner/plot_script.h"
 
 namespace periskin::plugins {
 
@@ -87,7 +90,10 @@ class DropStimulus : public plugin::Plugin {
   }
 
   void post_step(plugin::PostStepContext& ctx) override {
+    const bool sample = ctx.t() + 1e-9 >= next_sample_t_;
+    if (sample) next_sample_t_ += 0.01;
     for (auto& d : drops_) {
+      if (sample) heights_.push_back({ctx.t(), d.name, ctx.world().pose(d.id).translation().z()});
       if (d.rested) continue;
       if (ctx.world().linear_velocity(d.id).norm() < rest_speed_) {
         if (d.slow_since < 0) d.slow_since = ctx.t();
@@ -118,6 +124,16 @@ class DropStimulus : public plugin::Plugin {
       csv << '\n';
     }
     core::write_file_atomic(ctx.output_dir() / (prefix_ + "_drops.csv"), csv.str());
+    std::ostringstream h;
+    h.precision(10);
+    h << "t,name,z\n";
+    for (const auto& s : heights_) h << s.t << ',' << s.name << ',' << s.z << '\n';
+    const auto heights_csv = ctx.output_dir() / (prefix_ + "_heights.csv");
+    core::write_file_atomic(heights_csv, h.str());
+    runner::run_plot_script("plot_timeseries.py",
+                            {heights_csv.string(), (ctx.output_dir() / (prefix_ + "_heights.png")).string(),
+                             "--x", "t", "--y", "z", "--group", "name", "--title",
+                             "drop: sphere heights", "--xlabel", "t (s)", "--ylabel", "z (m)"});
   }
 
   nlohmann::json summary() const override {
@@ -156,6 +172,13 @@ class DropStimulus : public plugin::Plugin {
   bus::Publisher<msgs::ObjectEvent> events_;
   std::string prefix_;
   std::vector<Drop> drops_;
+  struct Sample {
+    double t;
+    std::string name;
+    double z;
+  };
+  std::vector<Sample> heights_;
+  double next_sample_t_ = 0.0;
 };
 
 PERISKIN_PLUGIN(DropStimulus, "drop", "drops spheres from a zone and reports when they rest")
