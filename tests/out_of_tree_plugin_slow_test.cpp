@@ -19,16 +19,18 @@ namespace fs = std::filesystem;
 class OutOfTreePlugin : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    work_ = fs::temp_directory_path() / "periskin_out_of_tree";
-    fs::remove_all(work_);
+    // CTest runs each case as its own process, possibly in parallel: the plugin is built
+    // once under a lock, and rebuilt only when out of date.
+    work_ = binary_dir() / "out_of_tree_plugin";
     fs::create_directories(work_);
+    const std::string lock = "flock " + quoted(work_ / ".lock") + " ";
     const auto cfg = run_command(
-        "cmake -S " + quoted(source_dir() / "tests/fixtures/out_of_tree_plugin") + " -B " +
+        lock + "cmake -S " + quoted(source_dir() / "tests/fixtures/out_of_tree_plugin") + " -B " +
             quoted(work_ / "build") + " -DCMAKE_BUILD_TYPE=Release -DBUILD_STALE_COPY=ON -Dperiskin_DIR=" +
             quoted(binary_dir()),
         300);
     ASSERT_EQ(cfg.rc, 0) << cfg.output;
-    const auto build = run_command("cmake --build " + quoted(work_ / "build") + " -j2", 300);
+    const auto build = run_command(lock + "cmake --build " + quoted(work_ / "build") + " -j2", 300);
     ASSERT_EQ(build.rc, 0) << build.output;
   }
 
