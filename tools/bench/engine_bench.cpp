@@ -1,7 +1,9 @@
 // periskin bench engine: step rate of an empty world and of 100 falling bodies through the
 // runner, each against raw Bullet stepping the same scene in the same run; and the bus's
 // cost per message against a plain std::vector hand-over of the same struct.
-#define BT_USE_DOUBLE_PRECISION
+#ifndef BT_USE_DOUBLE_PRECISION
+#define BT_USE_DOUBLE_PRECISION  // libbullet *-float64
+#endif
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
