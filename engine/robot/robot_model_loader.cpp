@@ -52,6 +52,22 @@ std::string located(const fs::path& file, int line) {
 
 // Structural pass: XML well-formedness, <robot> root, joint parents/children, one tree.
 XmlStructure check_structure(const fs::path& file) {
+  // Text that does not start with '<' is not XML at all (TinyXML calls it "empty").
+  {
+    std::ifstream in(file);
+    std::string line;
+    int row = 0;
+    while (std::getline(in, line)) {
+      ++row;
+      const auto first = line.find_first_not_of(" \t\r\xEF\xBB\xBF");
+      if (first == std::string::npos) continue;
+      if (line[first] != '<') {
+        throw core::InputError(located(file, row) + "not a URDF: not XML (expected '<', found '" +
+                               line.substr(first, 20) + "')");
+      }
+      break;
+    }
+  }
   TiXmlDocument doc;
   if (!doc.LoadFile(file.string())) {
     throw core::InputError(located(file, doc.ErrorRow()) + "not a URDF: XML parse error: " +
