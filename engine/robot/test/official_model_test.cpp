@@ -2,6 +2,7 @@
 // package://iCub meshes (STL in mm, COLLADA), frames and Jacobians.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -56,6 +57,82 @@ TEST(OfficialModel, LoadsWithEveryMesh) {
   std::cout << "official model: " << m.links.size() << " bodies, " << m.frames.size()
             << " frames, " << m.num_mesh_triangles() << " triangles, loaded in " << seconds
             << " s\n";
+}
+
+// Distance from p to triangle abc (closest-point regions, as in Ericson's book).
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  }
+  const double denom = 1 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+// COLLADA meshes are used as stored (no Y_UP -> Z_UP rotation). LOADING-NOTES measured that
+// this reading makes each finger touch its parent; turning every mesh +-90 deg about x (what
+// a Y_UP -> Z_UP conversion would do) opens gaps of 13-17 mm. Metric: per finger, the smallest distance from a vertex of its COLLADA collision
+// mesh to the surface of its parent's, at q = 0, in the root frame.
+TEST(OfficialModel, ColladaMeshesTouchTheirParents) {
+  PERISKIN_REQUIRE_SHARED();
+  const RobotModel& m = official_model();
+  const Kinematics k(m);
+  const std::vector<Pose> X_RB = k.body_poses(k.zero_configuration());
+  auto dae_collision = [&](int body) -> const GeometryElement* {
+    for (const auto& e : m.links[body].collisions) {
+      if (e.mesh && e.geometry.mesh_file.extension() == ".dae") return &e;
+    }
+    return nullptr;
+  };
+  double worst[3] = {0, 0, 0};  // as loaded, every mesh turned +90 deg, -90 deg about x
+  int pairs = 0, coloured = 0;
+  for (const auto& l : m.links) {
+    for (const auto& e : l.visuals) coloured += e.mesh && !e.mesh->vertex_rgba.empty();
+  }
+  for (std::size_t b = 1; b < m.links.size(); ++b) {
+    const int parent = m.joints[m.links[b].parent_joint].parent_link;
+    const GeometryElement* child_mesh = dae_collision(static_cast<int>(b));
+    const GeometryElement* parent_mesh = dae_collision(parent);
+    if (!child_mesh || !parent_mesh) continue;
+    ++pairs;
+    for (int t = 0; t < 3; ++t) {
+      const double angle = t == 0 ? 0.0 : (t == 1 ? M_PI / 2 : -M_PI / 2);
+      const Mat3 turn = Eigen::AngleAxisd(angle, Vec3::UnitX()).toRotationMatrix();
+      double gap = 1e9;
+      for (const auto& v : child_mesh->mesh->vertices) {
+        const Vec3 raw = child_mesh->X_LG.inverse() * v;
+        const Vec3 p = X_RB[b] * (child_mesh->X_LG * (turn * raw));
+        const auto& pm = *parent_mesh->mesh;
+        const Pose X_RG = X_RB[parent] * parent_mesh->X_LG;  // parent mesh, turned alike
+        auto place = [&](std::uint32_t i) { return Vec3(X_RG * (turn * (parent_mesh->X_LG.inverse() * pm.vertices[i]))); };
+        for (const auto& tri : pm.triangles) {
+          gap = std::min(gap, point_triangle_distance(p, place(tri[0]), place(tri[1]), place(tri[2])));
+        }
+      }
+      worst[t] = std::max(worst[t], gap);
+    }
+  }
+  EXPECT_GE(pairs, 30);
+  EXPECT_LT(worst[0], 0.005);  // low-poly collision meshes: 3.3 mm measured
+  EXPECT_LT(2 * worst[0], worst[1]);
+  EXPECT_LT(2 * worst[0], worst[2]);
+  EXPECT_GT(coloured, 0);
+  std::cout << pairs << " finger/parent COLLADA pairs, largest gap: as loaded " << worst[0] * 1000
+            << " mm, turned +90 deg " << worst[1] * 1000 << " mm, -90 deg " << worst[2] * 1000 << " mm; "
+            << coloured << " visuals with vertex colours\n";
 }
 
 TEST(OfficialModel, DhFramesAndJacobians) {
