@@ -1,5 +1,7 @@
 // Self-collision filtering of SimRobot: off by default, by joint distance, by named pairs.
-#define BT_USE_DOUBLE_PRECISION 1
+#ifndef BT_USE_DOUBLE_PRECISION
+#define BT_USE_DOUBLE_PRECISION 1  // Bullet is the double-precision build
+#endif
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>

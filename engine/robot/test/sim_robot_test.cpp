@@ -1,6 +1,8 @@
 // Tests of SimRobot on the fixture arm: Bullet poses agree with Kinematics, position and
 // velocity control (motors and PD torques), limits, locks, collider lookup.
-#define BT_USE_DOUBLE_PRECISION 1
+#ifndef BT_USE_DOUBLE_PRECISION
+#define BT_USE_DOUBLE_PRECISION 1  // Bullet is the double-precision build
+#endif
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
@@ -118,6 +120,41 @@ INSTANTIATE_TEST_SUITE_P(Modes, Control,
                          [](const auto& info) {
                            return info.param == ControlMode::kMotor ? "Motor" : "PdTorque";
                          });
+
+TEST(SimRobot, GravityCompensationMattersInPdMode) {
+  // Without compensation, soft PD gains sag under gravity; with it, they do not.
+  double sag[2];
+  for (int comp = 0; comp < 2; ++comp) {
+    MultibodyWorld w;
+    SimRobotOptions o;
+    o.control_mode = ControlMode::kPdTorque;
+    o.gravity_compensation = comp == 1;
+    o.pd_bandwidth_hz = 2;
+    SimRobot r(arm(), w.world(), o);
+    run(w, r, 2.0);
+    sag[comp] = std::abs(r.joint_positions()[r.kinematics().dof_index("j2")]);
+  }
+  EXPECT_GT(sag[0], 2 * kDeg);
+  EXPECT_LT(sag[1], 0.05 * kDeg);
+}
+
+TEST(SimRobot, SwitchesModesWhileHolding) {
+  MultibodyWorld w;
+  SimRobot r(arm(), w.world());
+  Eigen::VectorXd target(4);
+  target << -0.4, 0.5, 0.02, 0.0;
+  r.set_position_targets(target);
+  run(w, r, 0.5);
+  r.set_control_mode(ControlMode::kPdTorque);
+  EXPECT_EQ(r.control_mode(), ControlMode::kPdTorque);
+  EXPECT_EQ(w.world().getNumMultiBodyConstraints(), 3);  // limits only (wrist is continuous)
+  run(w, r, 0.5);
+  EXPECT_LT((r.joint_positions() - target).head(2).cwiseAbs().maxCoeff(), 0.5 * kDeg);
+  r.set_control_mode(ControlMode::kMotor);
+  EXPECT_EQ(w.world().getNumMultiBodyConstraints(), 7);
+  run(w, r, 0.5);
+  EXPECT_LT((r.joint_positions() - target).head(2).cwiseAbs().maxCoeff(), 0.5 * kDeg);
+}
 
 TEST(SimRobot, JointLimitsEnforced) {
   MultibodyWorld w;
