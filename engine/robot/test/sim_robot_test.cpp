@@ -17,6 +17,12 @@
 #include "tests/support/test_paths.h"
 
 namespace periskin::robot {
+
+// Readable parameter names in test listings.
+inline void PrintTo(ControlMode mode, std::ostream* os) {
+  *os << (mode == ControlMode::kMotor ? "motor" : "pd_torque");
+}
+
 namespace {
 
 constexpr double kDeg = M_PI / 180;
