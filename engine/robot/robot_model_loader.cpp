@@ -4,7 +4,12 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -50,6 +55,65 @@ std::string located(const fs::path& file, int line) {
   return core::location_prefix(file.string(), line);
 }
 
+// The numbers of an attribute ("1 2 3"), or nullopt when one is not a finite number.
+std::optional<std::vector<double>> parse_numbers(const char* text) {
+  std::vector<double> out;
+  std::istringstream in(text ? text : "");
+  std::string word;
+  while (in >> word) {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    if (end != word.c_str() + word.size() || !std::isfinite(v)) return std::nullopt;
+    out.push_back(v);
+  }
+  return out;
+}
+
+// Checks that attribute `name` of `e` holds `count` finite numbers, each > 0 when
+// `positive` (>= 0 when `non_negative`).
+void check_numbers(const fs::path& file, const TiXmlElement* e, const char* name, std::size_t count,
+                   const std::string& what, bool positive, bool non_negative = false) {
+  const char* text = e->Attribute(name);
+  if (!text) return;  // urdfdom reports missing required attributes
+  const auto values = parse_numbers(text);
+  bool ok = values && values->size() == count;
+  if (ok) {
+    for (double v : *values) ok = ok && (!positive || v > 0) && (!non_negative || v >= 0);
+  }
+  if (!ok) {
+    throw core::InputError(located(file, e->Row()) + what + ": <" + e->Value() + " " + name + "=\"" +
+                           text + "\"> must be " + std::to_string(count) + " finite number" +
+                           (count > 1 ? "s" : "") + (positive ? " > 0" : non_negative ? " >= 0" : ""));
+  }
+}
+
+// The numeric content of a <link>: mass, inertia, geometry sizes, mesh scale.
+void check_link_numbers(const fs::path& file, const TiXmlElement* link) {
+  const std::string what = std::string("link '") + link->Attribute("name") + "'";
+  if (const TiXmlElement* inertial = link->FirstChildElement("inertial")) {
+    if (const TiXmlElement* mass = inertial->FirstChildElement("mass")) {
+      check_numbers(file, mass, "value", 1, what, false, true);
+    }
+    if (const TiXmlElement* inertia = inertial->FirstChildElement("inertia")) {
+      for (const char* a : {"ixx", "iyy", "izz"}) check_numbers(file, inertia, a, 1, what, false, true);
+      for (const char* a : {"ixy", "ixz", "iyz"}) check_numbers(file, inertia, a, 1, what, false);
+    }
+  }
+  for (const char* kind : {"visual", "collision"}) {
+    for (const TiXmlElement* v = link->FirstChildElement(kind); v; v = v->NextSiblingElement(kind)) {
+      const TiXmlElement* g = v->FirstChildElement("geometry");
+      if (!g) continue;
+      if (const TiXmlElement* b = g->FirstChildElement("box")) check_numbers(file, b, "size", 3, what, true);
+      if (const TiXmlElement* c = g->FirstChildElement("cylinder")) {
+        check_numbers(file, c, "radius", 1, what, true);
+        check_numbers(file, c, "length", 1, what, true);
+      }
+      if (const TiXmlElement* sp = g->FirstChildElement("sphere")) check_numbers(file, sp, "radius", 1, what, true);
+      if (const TiXmlElement* m = g->FirstChildElement("mesh")) check_numbers(file, m, "scale", 3, what, false);
+    }
+  }
+}
+
 // Structural pass: XML well-formedness, <robot> root, joint parents/children, one tree.
 XmlStructure check_structure(const fs::path& file) {
   // Text that does not start with '<' is not XML at all (TinyXML calls it "empty").
@@ -57,16 +121,19 @@ XmlStructure check_structure(const fs::path& file) {
     std::ifstream in(file);
     std::string line;
     int row = 0;
+    bool any_text = false;
     while (std::getline(in, line)) {
       ++row;
       const auto first = line.find_first_not_of(" \t\r\xEF\xBB\xBF");
       if (first == std::string::npos) continue;
+      any_text = true;
       if (line[first] != '<') {
         throw core::InputError(located(file, row) + "not a URDF: not XML (expected '<', found '" +
                                line.substr(first, 20) + "')");
       }
       break;
     }
+    if (!any_text) throw core::InputError(file.string() + ": not a URDF: the file is empty");
   }
   TiXmlDocument doc;
   if (!doc.LoadFile(file.string())) {
@@ -84,6 +151,7 @@ XmlStructure check_structure(const fs::path& file) {
        e = e->NextSiblingElement("link")) {
     const char* name = e->Attribute("name");
     if (!name || !*name) throw core::InputError(located(file, e->Row()) + "<link> without a name");
+    check_link_numbers(file, e);
     if (!s.link_lines.emplace(name, e->Row()).second) {
       throw core::InputError(located(file, e->Row()) + "link '" + name + "' defined twice (also line " +
                              std::to_string(s.link_lines[name]) + ")");
@@ -380,6 +448,12 @@ RobotModel load_robot_model(const fs::path& urdf_file, const ModelSearchPath& se
       b.inertial.mass = in.mass;
       b.inertial.p_LCm = X_LI.translation();
       b.inertial.I_Cm_L = X_LI.linear() * I_I * X_LI.linear().transpose();
+      const double smallest = Eigen::SelfAdjointEigenSolver<Mat3>(I_I).eigenvalues().minCoeff();
+      if (smallest < -1e-12 * std::max(1.0, I_I.norm())) {
+        throw core::InputError(located(urdf_file, link_line(ul.name)) + "link '" + ul.name +
+                               "': <inertia> is not positive semi-definite (smallest principal "
+                               "moment " + std::to_string(smallest) + " kg m^2)");
+      }
     }
     model.links.push_back(std::move(b));
     return static_cast<int>(model.links.size()) - 1;

@@ -158,7 +158,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_package.urdf", {"package://no_such_package", "no_such_package", "link 'base'"}},
         BadCase{"bad_empty_mesh.urdf", {"empty_ascii.stl", "no triangles"}},
         BadCase{"bad_no_faces_mesh.urdf", {"no_faces.obj", "no triangles"}},
-        BadCase{"bad_unsupported_mesh.urdf", {"triangle.ply", "unsupported mesh format"}}),
+        BadCase{"bad_unsupported_mesh.urdf", {"triangle.ply", "unsupported mesh format"}},
+        BadCase{"bad_mass_value.urdf", {":5:", "link 'a'", "heavy", "finite number"}},
+        BadCase{"bad_inertia.urdf", {":5:", "link 'a'", "positive semi-definite"}},
+        BadCase{"bad_box_size.urdf", {":5:", "link 'base'", "box size", "> 0"}}),
     [](const auto& info) {
       std::string n = info.param.file;
       return n.substr(4, n.size() - 9);
