@@ -1,5 +1,11 @@
 // The official iCub model in Bullet: 2 s at 1 ms with the legs locked and every other joint
 // holding position (motors and PD torques), and position/velocity control of an arm.
+#ifndef BT_USE_DOUBLE_PRECISION
+#define BT_USE_DOUBLE_PRECISION 1  // Bullet is the double-precision build
+#endif
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -43,6 +49,49 @@ SimRobotOptions official_options(ControlMode mode) {
   o.control_mode = mode;
   o.locked_joints = leg_joints(official_model());
   return o;
+}
+
+// Collision hulls hug their meshes: no 4 cm default margin (at most the 1 mm margin plus
+// Bullet's AABB slack), and the simplification of large meshes loses little of their extent.
+TEST(OfficialShapes, HullBoxesMatchMeshBoxes) {
+  PERISKIN_REQUIRE_SHARED();
+  const RobotModel& m = official_model();
+  MultibodyWorld w;
+  SimRobot r(m, w.world(), official_options(ControlMode::kPdTorque));
+  const std::vector<Pose> X_WL = r.link_poses();
+  double worst_out = 0, worst_in = 0;
+  int checked = 0;
+  for (std::size_t b = 0; b < m.links.size(); ++b) {
+    const auto& l = m.links[b];
+    if (l.collisions.size() != 1 || !l.collisions[0].mesh) continue;
+    const btCollisionObject* co = r.collision_object(static_cast<int>(b));
+    ASSERT_NE(co, nullptr) << l.name;
+    // Both boxes in the collider's own frame B (the body's principal axes).
+    btVector3 lo, hi;
+    btTransform identity;
+    identity.setIdentity();
+    co->getCollisionShape()->getAabb(identity, lo, hi);
+    const btTransform& X = co->getWorldTransform();
+    const btQuaternion q = X.getRotation();
+    const Pose X_WB = make_pose(Vec3(X.getOrigin().x(), X.getOrigin().y(), X.getOrigin().z()),
+                                Quat(q.w(), q.x(), q.y(), q.z()).toRotationMatrix());
+    const Pose X_BL = X_WB.inverse() * X_WL[b];
+    Vec3 mlo = Vec3::Constant(1e9), mhi = Vec3::Constant(-1e9);
+    for (const auto& v : l.collisions[0].mesh->vertices) {
+      const Vec3 p = X_BL * v;
+      mlo = mlo.cwiseMin(p);
+      mhi = mhi.cwiseMax(p);
+    }
+    const Vec3 blo(lo.x(), lo.y(), lo.z()), bhi(hi.x(), hi.y(), hi.z());
+    worst_out = std::max(worst_out, std::max((mlo - blo).maxCoeff(), (bhi - mhi).maxCoeff()));
+    worst_in = std::max(worst_in, std::max((blo - mlo).maxCoeff(), (mhi - bhi).maxCoeff()));
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_LT(worst_out, 0.0025) << "a hull box sticks out of its mesh box by " << worst_out << " m";
+  EXPECT_LT(worst_in, 0.005) << "a hull box falls short of its mesh box by " << worst_in << " m";
+  std::cout << checked << " mesh hulls: box at most " << worst_out * 1000 << " mm larger and "
+            << worst_in * 1000 << " mm smaller than the mesh's\n";
 }
 
 class OfficialHold : public ::testing::TestWithParam<ControlMode> {};
