@@ -49,6 +49,12 @@ Eigen::VectorXd Kinematics::clamp_to_limits(const Eigen::VectorXd& q) const {
   return q.cwiseMax(lower_).cwiseMin(upper_);
 }
 
+Eigen::VectorXd Kinematics::configuration(const std::map<std::string, double>& by_name) const {
+  Eigen::VectorXd q = zero_configuration();
+  for (const auto& [name, value] : by_name) q[dof_index(name)] = value;
+  return q;
+}
+
 std::vector<std::string> Kinematics::frame_names() const {
   std::vector<std::string> names;
   for (const auto& [name, ref] : frames_) names.push_back(name);
@@ -101,6 +107,20 @@ Eigen::MatrixXd Kinematics::point_jacobian(const Eigen::VectorXd& q, const std::
                                            const Vec3& p_FP) const {
   const FrameRef& f = frame_ref(frame);
   return point_jacobian(body_poses(q), f.body, f.X_BF * p_FP);
+}
+
+Eigen::MatrixXd Kinematics::frame_jacobian(const Eigen::VectorXd& q, const std::string& frame) const {
+  const FrameRef& f = frame_ref(frame);
+  const std::vector<Pose> X_RB = body_poses(q);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, num_dofs());
+  J.bottomRows(3) = point_jacobian(X_RB, f.body, f.X_BF.translation());
+  for (int i = f.body; i > 0; i = bodies_[i].parent) {
+    const BodyJoint& b = bodies_[i];
+    if (b.dof >= 0 && b.type != static_cast<int>(JointType::kPrismatic)) {
+      J.block<3, 1>(0, b.dof) = X_RB[i].linear() * b.axis;
+    }
+  }
+  return J;
 }
 
 Eigen::MatrixXd Kinematics::point_jacobian(const std::vector<Pose>& X_RB, int body,

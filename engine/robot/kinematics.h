@@ -34,6 +34,8 @@ class Kinematics {
   Eigen::VectorXd zero_configuration() const { return Eigen::VectorXd::Zero(num_dofs()); }
   /// q clamped into the position limits.
   Eigen::VectorXd clamp_to_limits(const Eigen::VectorXd& q) const;
+  /// q from joint values by URDF name (others 0). Throws core::InputError for unknown names.
+  Eigen::VectorXd configuration(const std::map<std::string, double>& by_name) const;
 
   /// Any body or merged frame.
   bool has_frame(const std::string& name) const { return frames_.count(name) > 0; }
@@ -47,6 +49,9 @@ class Kinematics {
   /// J (3 x num_dofs) = d p_RP / dq of the point P fixed in frame F at p_FP, in R.
   Eigen::MatrixXd point_jacobian(const Eigen::VectorXd& q, const std::string& frame,
                                  const Vec3& p_FP) const;
+  /// J (6 x num_dofs) of frame F in R: rows 0-2 map q' to F's angular velocity w_RF, rows
+  /// 3-5 to the velocity of F's origin, both expressed in R.
+  Eigen::MatrixXd frame_jacobian(const Eigen::VectorXd& q, const std::string& frame) const;
   /// The same for a point fixed in body `body` at p_BP, given body_poses(q).
   Eigen::MatrixXd point_jacobian(const std::vector<Pose>& X_RB, int body, const Vec3& p_BP) const;
 

@@ -102,5 +102,38 @@ TEST(Kinematics, PointJacobiansMatchFiniteDifferences) {
   EXPECT_DOUBLE_EQ(k.point_jacobian(k.zero_configuration(), "camera_frame", Vec3(1, 2, 3)).norm(), 0);
 }
 
+TEST(Kinematics, FrameJacobianMatchesFiniteDifferences) {
+  const Kinematics k(arm());
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const std::string frame : {"tool_frame", "hand", "link2"}) {
+    Eigen::VectorXd q(4);
+    q << 2 * u(rng), 1.5 * u(rng), 0.05 + 0.05 * u(rng), 3 * u(rng);
+    const Eigen::MatrixXd J = k.frame_jacobian(q, frame);
+    Eigen::MatrixXd J_fd(6, 4);
+    const double h = 1e-6;
+    for (int i = 0; i < 4; ++i) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[i] += h;
+      qm[i] -= h;
+      const Pose Xp = k.frame_pose(qp, frame), Xm = k.frame_pose(qm, frame);
+      // dR/dq R^T is the skew matrix of w.
+      const Mat3 S = (Xp.linear() - Xm.linear()) / (2 * h) * k.frame_pose(q, frame).linear().transpose();
+      J_fd.block<3, 1>(0, i) = Vec3(S(2, 1), S(0, 2), S(1, 0));
+      J_fd.block<3, 1>(3, i) = (Xp.translation() - Xm.translation()) / (2 * h);
+    }
+    EXPECT_LT((J - J_fd).norm() / J.norm(), 1e-6) << frame;
+  }
+}
+
+TEST(Kinematics, ConfigurationByName) {
+  const Kinematics k(arm());
+  const Eigen::VectorXd q = k.configuration({{"j2", 0.3}, {"wrist", -1.0}});
+  EXPECT_EQ(q, (Eigen::VectorXd(4) << 0, 0.3, 0, -1.0).finished());
+  EXPECT_THROW(k.configuration({{"nope", 1.0}}), core::InputError);
+  const Eigen::VectorXd c = k.clamp_to_limits((Eigen::VectorXd(4) << 5, -5, 1, 100).finished());
+  EXPECT_EQ(c, (Eigen::VectorXd(4) << 2, -1.5, 0.1, 100).finished());
+}
+
 }  // namespace
 }  // namespace periskin::robot
