@@ -282,6 +282,7 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
     d.damping = j.damping;
   }
   for (const auto& name : o.locked_joints) s.dofs[s.kin.dof_index(name)].locked = true;
+  for (const auto& [name, gains] : o.pd_gains) s.kin.dof_index(name);  // unknown names are errors
 
   // Bodies.
   const bool fixed = o.fixed_base.value_or(model.fixed_to_world);
@@ -366,7 +367,8 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
     }
   }
 
-  // Colliders.
+  // Colliders: all built before anything enters the world, so that a failure leaves the
+  // world untouched.
   LinkShapeOptions shape_options;
   shape_options.margin = o.collision_margin;
   shape_options.max_hull_vertices = o.max_hull_vertices;
@@ -379,11 +381,6 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
                                               &s.model.links[b].name, &s.may_collide);
     col->setCollisionShape(compound.get());
     col->setFriction(o.friction);
-    const bool static_body = fixed && b == 0;
-    const int group = static_body ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter);
-    const int mask = static_body ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
-                                 : int(btBroadphaseProxy::AllFilter);
-    world.addCollisionObject(col.get(), group, mask);
     if (link < 0) {
       s.mb->setBaseCollider(col.get());
     } else {
@@ -391,6 +388,14 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
     }
     s.compounds.push_back(std::move(compound));
     s.colliders[b] = std::move(col);
+  }
+  for (std::size_t b = 0; b < n_bodies; ++b) {
+    if (!s.colliders[b]) continue;
+    const bool static_body = fixed && b == 0;
+    const int group = static_body ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter);
+    const int mask = static_body ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                                 : int(btBroadphaseProxy::AllFilter);
+    world.addCollisionObject(s.colliders[b].get(), group, mask);
   }
   world.addMultiBody(s.mb.get());
 
@@ -415,7 +420,6 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
     auto it = o.pd_gains.find(j.name);
     if (it != o.pd_gains.end()) std::tie(d.kp, d.kd) = it->second;
   }
-  for (const auto& [name, gains] : o.pd_gains) s.kin.dof_index(name);  // unknown names are errors
   if (s.mode == ControlMode::kMotor) s.add_motors();
 
   btAlignedObjectArray<btQuaternion> scratch_q;

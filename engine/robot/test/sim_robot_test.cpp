@@ -199,6 +199,16 @@ TEST(SimRobot, BadOptionsAreInputErrors) {
   SimRobotOptions o;
   o.locked_joints = {"no_such_joint"};
   EXPECT_THROW(SimRobot(arm(), w.world(), o), core::InputError);
+  o.locked_joints.clear();
+  o.pd_gains = {{"elbow", {1.0, 0.1}}};
+  EXPECT_THROW(SimRobot(arm(), w.world(), o), core::InputError);
+  o.pd_gains.clear();
+  o.disabled_collision_pairs = {{"link1", "nowhere"}};
+  EXPECT_THROW(SimRobot(arm(), w.world(), o), core::InputError);
+  // A failed build leaves the world as it was.
+  EXPECT_EQ(w.world().getNumMultibodies(), 0);
+  EXPECT_EQ(w.world().getNumCollisionObjects(), 0);
+  EXPECT_EQ(w.world().getNumMultiBodyConstraints(), 0);
 }
 
 TEST(SimRobot, FloatingBaseFallsUnderGravity) {
