@@ -288,7 +288,9 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
   const bool fixed = o.fixed_base.value_or(model.fixed_to_world);
   if (!fixed && !model.links[0].has_inertial) {
     throw core::InputError(who + ": a floating base needs a root link with mass ('" +
-                           model.links[0].name + "' has none)");
+                           model.links[0].name + "' has none): fix the base (fixed_base, or a "
+                           "massless 'world' link with a fixed joint to the root in the URDF) "
+                           "or give the root an <inertial>");
   }
   for (const auto& l : model.links) s.bodies.push_back(body_dynamics(l, o));
   const int n_links = static_cast<int>(model.links.size()) - 1;
