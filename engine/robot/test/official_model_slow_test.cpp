@@ -5,11 +5,14 @@
 #endif
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <set>
 
 #include "engine/robot/multibody_world.h"
 #include "engine/robot/sim_robot.h"
@@ -92,6 +95,57 @@ TEST(OfficialShapes, HullBoxesMatchMeshBoxes) {
   EXPECT_LT(worst_in, 0.005) << "a hull box falls short of its mesh box by " << worst_in << " m";
   std::cout << checked << " mesh hulls: box at most " << worst_out * 1000 << " mm larger and "
             << worst_in * 1000 << " mm smaller than the mesh's\n";
+}
+
+// Self-collision on, pairs up to 3 movable joints apart ignored, Gazebo home pose (shoulder
+// pitch -0.52, roll 0.52, elbow 0.785): only neighbouring fingers touch (< 1 mm deep), and
+// the robot holds still. At q = 0 the arms sit 13-18 mm deep in the hips instead.
+TEST(OfficialSelfCollision, HomePoseHoldsWithSelfCollision) {
+  PERISKIN_REQUIRE_SHARED();
+  MultibodyWorld w;
+  SimRobotOptions o = official_options(ControlMode::kPdTorque);
+  o.self_collision = true;
+  o.self_collision_min_joint_distance = 3;
+  for (const std::string side : {"l_", "r_"}) {
+    o.initial_positions[side + "shoulder_pitch"] = -0.52;
+    o.initial_positions[side + "shoulder_roll"] = 0.52;
+    o.initial_positions[side + "elbow"] = 0.785;
+  }
+  SimRobot r(official_model(), w.world(), o);
+  btMultiBodyDynamicsWorld& world = w.world();
+  world.performDiscreteCollisionDetection();
+  std::set<std::pair<std::string, std::string>> pairs;
+  double deepest = 0;
+  for (int i = 0; i < world.getDispatcher()->getNumManifolds(); ++i) {
+    const btPersistentManifold* mf = world.getDispatcher()->getManifoldByIndexInternal(i);
+    if (mf->getNumContacts() == 0) continue;
+    const auto a = SimRobot::find_link(mf->getBody0());
+    const auto b = SimRobot::find_link(mf->getBody1());
+    ASSERT_TRUE(a && b);
+    pairs.insert(std::minmax(*a->link_name, *b->link_name));
+    for (int c = 0; c < mf->getNumContacts(); ++c) {
+      deepest = std::min(deepest, static_cast<double>(mf->getContactPoint(c).getDistance()));
+    }
+  }
+  EXPECT_LE(pairs.size(), 8u);
+  EXPECT_GT(deepest, -0.001);
+  for (const auto& [a, b] : pairs) {
+    EXPECT_TRUE(a.find("hand") != std::string::npos && b.find("hand") != std::string::npos) << a << " - " << b;
+  }
+  const std::vector<Pose> start = r.link_poses();
+  for (int step = 0; step < 2000; ++step) {
+    r.pre_step(0.001);
+    w.step(0.001);
+  }
+  double worst = 0;
+  const std::vector<Pose> now = r.link_poses();
+  for (std::size_t b = 0; b < now.size(); ++b) {
+    ASSERT_TRUE(now[b].matrix().allFinite());
+    worst = std::max(worst, (now[b].translation() - start[b].translation()).norm());
+  }
+  EXPECT_LT(worst, 0.01);
+  std::cout << pairs.size() << " self-contact pairs at the home pose (deepest " << -deepest * 1000
+            << " mm); largest link displacement after 2 s " << worst * 1000 << " mm\n";
 }
 
 class OfficialHold : public ::testing::TestWithParam<ControlMode> {};
