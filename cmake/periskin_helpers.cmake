@@ -13,7 +13,7 @@ function(periskin_add_gtest)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} periskin_test_support GTest::gtest_main)
   periskin_link_builtin_plugins(${T_NAME})
-  gtest_discover_tests(${T_NAME}
+  gtest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}."
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
     DISCOVERY_TIMEOUT 60)

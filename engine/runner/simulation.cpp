@@ -15,10 +15,13 @@ Simulation::Simulation(world::WorldSpec spec, fs::path output_dir)
     : spec_(std::move(spec)), output_dir_(std::move(output_dir)) {
   world_ = std::make_unique<world::PhysicsWorld>(spec_.physics);
   for (const auto& o : spec_.objects) world_->add_object(o);
-  if (!spec_.robots.empty()) {
-    throw core::InputError(spec_.file.string() +
-                           ": robots: loading robots into a world is not available in this build "
-                           "(use `periskin inspect` for URDF files)");
+  for (size_t i = 0; i < spec_.robots.size(); ++i) {
+    try {
+      world_->add_robot(spec_.robots[i], spec_.model_paths);
+    } catch (const core::InputError& e) {
+      throw core::InputError(spec_.file.string() + ": robots[" + std::to_string(i) + "] (" +
+                             spec_.robots[i].name + "): " + e.what());
+    }
   }
 
   // Instantiate and validate every plugin before configuring any.

@@ -8,6 +8,9 @@
 #include <map>
 
 #include "engine/core/error.h"
+#include "engine/robot/model_search_path.h"
+#include "engine/robot/robot_model.h"
+#include "engine/robot/sim_robot.h"
 
 namespace periskin::world {
 
@@ -77,6 +80,7 @@ struct PhysicsWorld::Impl {
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   std::map<BodyId, Entry> bodies;
+  std::vector<std::unique_ptr<robot::SimRobot>> robots;
   std::map<std::string, BodyId> by_name;
   BodyId next_id = 0;
 
@@ -95,9 +99,87 @@ PhysicsWorld::PhysicsWorld(const PhysicsSpec& spec) : spec_(spec), impl_(std::ma
 }
 
 PhysicsWorld::~PhysicsWorld() {
+  impl_->robots.clear();  // removes the multibodies from the world
   for (auto& [id, e] : impl_->bodies) {
     if (e.rigid) impl_->world.removeRigidBody(e.rigid.get());
   }
+}
+
+robot::SimRobot& PhysicsWorld::add_robot(const RobotSpec& spec,
+                                         const std::vector<std::filesystem::path>& model_paths) {
+  if (has_robot(spec.name)) throw core::InputError("robot name '" + spec.name + "' is already taken");
+  robot::ModelSearchPath search;
+  search.dirs = model_paths;
+  search = search.with_environment();
+  std::filesystem::path urdf = spec.urdf;
+  const std::string uri = spec.urdf.string();
+  if (uri.rfind("package://", 0) == 0 || uri.rfind("model://", 0) == 0) {
+    urdf = robot::resolve_model_uri(uri, std::filesystem::current_path() / "world.urdf", search);
+  }
+  const robot::RobotModel model = robot::load_robot_model(urdf, search);
+  robot::SimRobotOptions options;
+  options.name = spec.name;
+  options.fixed_base = spec.fixed_base;
+  options.X_WR = spec.X_WR;
+  options.initial_positions = spec.initial_joints;
+  options.locked_joints = spec.locked_joints;
+  options.control_mode = spec.control == "pd" ? robot::ControlMode::kPdTorque : robot::ControlMode::kMotor;
+  options.time_step = spec_.time_step / spec_.substeps;
+  auto sim = std::make_unique<robot::SimRobot>(model, impl_->world, options);
+  const auto& links = sim->model().links;
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    const btCollisionObject* obj = sim->collision_object(i);
+    if (!obj) continue;
+    BodyInfo info;
+    info.name = spec.name + "/" + links[i].name;
+    info.kind = BodyKind::kRobotLink;
+    info.motion = Motion::kDynamic;
+    info.robot = spec.name;
+    info.link = links[i].name;
+    info.link_index = i;
+    register_body(const_cast<btCollisionObject*>(obj), info);
+  }
+  impl_->robots.push_back(std::move(sim));
+  return *impl_->robots.back();
+}
+
+bool PhysicsWorld::has_robot(const std::string& name) const {
+  for (const auto& r : impl_->robots) {
+    if (r->name() == name) return true;
+  }
+  return false;
+}
+
+std::vector<std::string> PhysicsWorld::robot_names() const {
+  std::vector<std::string> out;
+  for (const auto& r : impl_->robots) out.push_back(r->name());
+  return out;
+}
+
+robot::SimRobot& PhysicsWorld::robot(const std::string& name) {
+  for (auto& r : impl_->robots) {
+    if (r->name() == name) return *r;
+  }
+  std::string names;
+  for (const auto& r : impl_->robots) names += (names.empty() ? "" : ", ") + r->name();
+  throw core::InputError("no robot named '" + name + "' in the world (robots: " +
+                         (names.empty() ? "none" : names) + ")");
+}
+
+const robot::SimRobot& PhysicsWorld::robot(const std::string& name) const {
+  return const_cast<PhysicsWorld*>(this)->robot(name);
+}
+
+Pose PhysicsWorld::frame_pose(const std::string& robot_name, const std::string& frame) const {
+  return robot(robot_name).frame_pose(frame);
+}
+
+Vec3 PhysicsWorld::point_velocity(const std::string& robot_name, const std::string& frame,
+                                  const Vec3& p_FP) const {
+  const robot::SimRobot& r = robot(robot_name);
+  const Eigen::VectorXd q = r.joint_positions();
+  const Eigen::MatrixXd J_R = r.kinematics().point_jacobian(q, frame, p_FP);
+  return r.root_pose().linear() * (J_R * r.joint_velocities());
 }
 
 btMultiBodyDynamicsWorld& PhysicsWorld::bullet_world() { return impl_->world; }
@@ -192,18 +274,25 @@ std::optional<BodyId> PhysicsWorld::find(const std::string& name) const {
 
 Pose PhysicsWorld::pose(BodyId id) const {
   const auto& e = impl_->entry(id);
+  if (e.info.kind == BodyKind::kRobotLink) return robot(e.info.robot).link_pose(e.info.link_index);
   return from_bt(e.object->getWorldTransform());
 }
 
 Vec3 PhysicsWorld::linear_velocity(BodyId id) const {
   const auto& e = impl_->entry(id);
   if (e.rigid) return from_bt(e.rigid->getLinearVelocity());
+  if (e.info.kind == BodyKind::kRobotLink) return point_velocity(e.info.robot, e.info.link, Vec3::Zero());
   return from_bt(e.object->getInterpolationLinearVelocity());
 }
 
 Vec3 PhysicsWorld::angular_velocity(BodyId id) const {
   const auto& e = impl_->entry(id);
   if (e.rigid) return from_bt(e.rigid->getAngularVelocity());
+  if (e.info.kind == BodyKind::kRobotLink) {
+    const robot::SimRobot& r = robot(e.info.robot);
+    const Eigen::MatrixXd J = r.kinematics().frame_jacobian(r.joint_positions(), e.info.link);
+    return r.root_pose().linear() * (J.topRows(3) * r.joint_velocities());
+  }
   return from_bt(e.object->getInterpolationAngularVelocity());
 }
 
@@ -272,6 +361,7 @@ void PhysicsWorld::step() {
     for (auto& [id, e] : impl_->bodies) {
       for (const auto& [f, rel] : e.forces) e.rigid->applyForce(f, rel);
     }
+    for (auto& r : impl_->robots) r->pre_step(h);
     // maxSubSteps = 0: exactly one Bullet step of length h (no accumulator rounding).
     impl_->world.stepSimulation(h, 0, h);
   }

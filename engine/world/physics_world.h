@@ -25,6 +25,10 @@
 class btMultiBodyDynamicsWorld;
 class btCollisionObject;
 
+namespace periskin::robot {
+class SimRobot;
+}
+
 namespace periskin::world {
 
 using BodyId = int;
@@ -41,6 +45,7 @@ struct BodyInfo {
   bool stimulus = false;
   std::string robot;  ///< robot links only
   std::string link;
+  int link_index = -1;  ///< index in the robot's RobotModel::links
 };
 
 /// A contact point after a step: p_W on body b, n_W from b towards a, depth >= 0 (m).
@@ -99,7 +104,25 @@ class PhysicsWorld {
   /// Applies a force at a world point during the next step (N).
   void apply_force(BodyId id, const Vec3& f_W, const Vec3& p_W);
 
-  // --- engine-internal extension points (robots) ---
+  // --- robots ---
+  /// Loads the URDF (package:// and model:// through `model_paths`, then
+  /// $PERISKIN_MODEL_PATH and $ROS_PACKAGE_PATH), builds it as a btMultiBody and registers
+  /// every link with collision geometry as a body "<robot>/<link>". Throws
+  /// core::InputError for a bad model or joint names.
+  robot::SimRobot& add_robot(const RobotSpec& spec,
+                             const std::vector<std::filesystem::path>& model_paths = {});
+  bool has_robot(const std::string& name) const;
+  std::vector<std::string> robot_names() const;  ///< in the order they were added
+  /// Throws core::InputError naming the robot and the robots there are.
+  robot::SimRobot& robot(const std::string& name);
+  const robot::SimRobot& robot(const std::string& name) const;
+  /// X_WF of a frame (link or merged frame) of a robot.
+  Pose frame_pose(const std::string& robot, const std::string& frame) const;
+  /// Velocity of a point P fixed in frame F of a robot, p_FP in F: v_WP (m/s, in W).
+  /// Fixed-base robots (a floating base's own motion is not included).
+  Vec3 point_velocity(const std::string& robot, const std::string& frame, const Vec3& p_FP) const;
+
+  // --- engine-internal extension points ---
   btMultiBodyDynamicsWorld& bullet_world();
   /// Registers a collision object created elsewhere (a robot link) as a body.
   BodyId register_body(btCollisionObject* object, BodyInfo info);
