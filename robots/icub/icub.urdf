@@ -8,18 +8,18 @@
   <!-- waist; fixed base; x backward, y right, z up -->
   <link name="root_link">
     <inertial>
-      <origin xyz="0 0 -0.055" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
       <mass value="2"/>
-      <inertia ixx="0.00461667" ixy="0" ixz="0" iyy="0.00301667" iyz="0" izz="0.00493333"/>
+      <inertia ixx="0.00433333" ixy="0" ixz="0" iyy="0.00273333" iyz="0" izz="0.00493333"/>
     </inertial>
     <visual name="waist">
-      <origin xyz="0 0 -0.055" rpy="0 0 0"/>
-      <geometry><box size="0.1 0.14 0.09"/></geometry>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.14 0.08"/></geometry>
       <material name="icub_grey"><color rgba="0.55 0.56 0.6 1"/></material>
     </visual>
     <collision name="waist">
-      <origin xyz="0 0 -0.055" rpy="0 0 0"/>
-      <geometry><box size="0.1 0.14 0.09"/></geometry>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.14 0.08"/></geometry>
     </collision>
   </link>
 
@@ -60,18 +60,18 @@
 
   <link name="torso_2">
     <inertial>
-      <origin xyz="0 0 -0.003" rpy="0 0 0"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.000225833" ixy="0" ixz="0" iyy="0.000225833" iyz="0" izz="0.000125"/>
+      <inertia ixx="7.744e-05" ixy="0" ixz="0" iyy="7.744e-05" iyz="0" izz="7.744e-05"/>
     </inertial>
     <visual name="torso_roll_drive">
-      <origin xyz="0 0 -0.003" rpy="0 0 -1.570796327"/>
-      <geometry><cylinder radius="0.025" length="0.07"/></geometry>
+      <origin xyz="0 0 0" rpy="0 -1.570796327 -1.570796327"/>
+      <geometry><sphere radius="0.022"/></geometry>
       <material name="icub_dark"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="torso_roll_drive">
-      <origin xyz="0 0 -0.003" rpy="0 0 -1.570796327"/>
-      <geometry><cylinder radius="0.025" length="0.07"/></geometry>
+      <origin xyz="0 0 0" rpy="0 -1.570796327 -1.570796327"/>
+      <geometry><sphere radius="0.022"/></geometry>
     </collision>
   </link>
 
@@ -87,18 +87,18 @@
   <!-- frame as the official model's chest; torso skin: iCubTorso getH(2) -->
   <link name="chest">
     <inertial>
-      <origin xyz="0 0.063 0.0045" rpy="0 0 0"/>
+      <origin xyz="0 0.063 0.0105" rpy="0 0 0"/>
       <mass value="4.8"/>
-      <inertia ixx="0.01872" ixy="0" ixz="0" iyy="0.0140544" iyz="0" izz="0.0212544"/>
+      <inertia ixx="0.0199296" ixy="0" ixz="0" iyy="0.0145872" iyz="0" izz="0.0205776"/>
     </inertial>
     <visual name="chest">
-      <origin xyz="0 0.063 0.0045" rpy="0 1.570796327 1.570796327"/>
-      <geometry><box size="0.12 0.144 0.18"/></geometry>
+      <origin xyz="0 0.063 0.0105" rpy="0 1.570796327 1.570796327"/>
+      <geometry><box size="0.132 0.138 0.18"/></geometry>
       <material name="icub_white"><color rgba="0.92 0.92 0.9 1"/></material>
     </visual>
     <collision name="chest">
-      <origin xyz="0 0.063 0.0045" rpy="0 1.570796327 1.570796327"/>
-      <geometry><box size="0.12 0.144 0.18"/></geometry>
+      <origin xyz="0 0.063 0.0105" rpy="0 1.570796327 1.570796327"/>
+      <geometry><box size="0.132 0.138 0.18"/></geometry>
     </collision>
   </link>
 
@@ -165,18 +165,18 @@
 
   <link name="l_shoulder_3">
     <inertial>
-      <origin xyz="0 0 0.085" rpy="0 0 0"/>
+      <origin xyz="-0.004 0.001 0.0775" rpy="0 0 0"/>
       <mass value="1.1"/>
-      <inertia ixx="0.00144604" ixy="0" ixz="0" iyy="0.00144604" iyz="0" izz="0.00067375"/>
+      <inertia ixx="0.00122439" ixy="0" ixz="0" iyy="0.00122439" iyz="0" izz="0.0007942"/>
     </inertial>
     <visual name="upper_arm">
-      <origin xyz="0 0 0.085" rpy="0 0 1.570796327"/>
-      <geometry><cylinder radius="0.035" length="0.11"/></geometry>
+      <origin xyz="-0.004 0.001 0.0775" rpy="0 0 1.570796327"/>
+      <geometry><cylinder radius="0.038" length="0.095"/></geometry>
       <material name="icub_white"><color rgba="0.92 0.92 0.9 1"/></material>
     </visual>
     <collision name="upper_arm">
-      <origin xyz="0 0 0.085" rpy="0 0 1.570796327"/>
-      <geometry><cylinder radius="0.035" length="0.11"/></geometry>
+      <origin xyz="-0.004 0.001 0.0775" rpy="0 0 1.570796327"/>
+      <geometry><cylinder radius="0.038" length="0.095"/></geometry>
     </collision>
   </link>
 
@@ -287,18 +287,18 @@
 
   <link name="l_hand">
     <inertial>
-      <origin xyz="0.046193755 -0.000030317 -0.011149116" rpy="0 0 0"/>
+      <origin xyz="0.048589753 -0.000032324 -0.011160311" rpy="0 0 0"/>
       <mass value="0.33"/>
-      <inertia ixx="0.00013332" ixy="-2.65327e-05" ixz="-4.29374e-07" iyy="0.000201443" iyz="-1.89578e-06" izz="0.000289513"/>
+      <inertia ixx="0.000133953" ixy="-2.83147e-05" ixz="-6.00366e-07" iyy="0.000182582" iyz="-2.02116e-06" izz="0.000271567"/>
     </inertial>
     <visual name="palm">
-      <origin xyz="0.0375 0 -0.01098" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.06 0.03"/></geometry>
+      <origin xyz="0.04 0 -0.01098" rpy="0 0 0"/>
+      <geometry><box size="0.055 0.06 0.03"/></geometry>
       <material name="icub_skin"><color rgba="0.93 0.8 0.68 1"/></material>
     </visual>
     <collision name="palm">
-      <origin xyz="0.0375 0 -0.01098" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.06 0.03"/></geometry>
+      <origin xyz="0.04 0 -0.01098" rpy="0 0 0"/>
+      <geometry><box size="0.055 0.06 0.03"/></geometry>
     </collision>
     <visual name="curled_fingers">
       <origin xyz="0.081 0.0095 -0.01098" rpy="0 0 0"/>
@@ -434,18 +434,18 @@
 
   <link name="r_shoulder_3">
     <inertial>
-      <origin xyz="0 0 -0.085" rpy="0 0 0"/>
+      <origin xyz="0.004 -0.001 -0.0775" rpy="0 0 0"/>
       <mass value="1.1"/>
-      <inertia ixx="0.00144604" ixy="0" ixz="0" iyy="0.00144604" iyz="0" izz="0.00067375"/>
+      <inertia ixx="0.00122439" ixy="0" ixz="0" iyy="0.00122439" iyz="0" izz="0.0007942"/>
     </inertial>
     <visual name="upper_arm">
-      <origin xyz="0 0 -0.085" rpy="3.141592654 0 -1.570796327"/>
-      <geometry><cylinder radius="0.035" length="0.11"/></geometry>
+      <origin xyz="0.004 -0.001 -0.0775" rpy="3.141592654 0 -1.570796327"/>
+      <geometry><cylinder radius="0.038" length="0.095"/></geometry>
       <material name="icub_white"><color rgba="0.92 0.92 0.9 1"/></material>
     </visual>
     <collision name="upper_arm">
-      <origin xyz="0 0 -0.085" rpy="3.141592654 0 -1.570796327"/>
-      <geometry><cylinder radius="0.035" length="0.11"/></geometry>
+      <origin xyz="0.004 -0.001 -0.0775" rpy="3.141592654 0 -1.570796327"/>
+      <geometry><cylinder radius="0.038" length="0.095"/></geometry>
     </collision>
   </link>
 
@@ -556,18 +556,18 @@
 
   <link name="r_hand">
     <inertial>
-      <origin xyz="0.046193755 -0.000030317 0.011149116" rpy="0 0 0"/>
+      <origin xyz="0.048589753 -0.000032324 0.011160311" rpy="0 0 0"/>
       <mass value="0.33"/>
-      <inertia ixx="0.00013332" ixy="-2.65327e-05" ixz="4.29374e-07" iyy="0.000201443" iyz="1.89578e-06" izz="0.000289513"/>
+      <inertia ixx="0.000133953" ixy="-2.83147e-05" ixz="6.00366e-07" iyy="0.000182582" iyz="2.02116e-06" izz="0.000271567"/>
     </inertial>
     <visual name="palm">
-      <origin xyz="0.0375 0 0.01098" rpy="3.141592654 0 0"/>
-      <geometry><box size="0.06 0.06 0.03"/></geometry>
+      <origin xyz="0.04 0 0.01098" rpy="3.141592654 0 0"/>
+      <geometry><box size="0.055 0.06 0.03"/></geometry>
       <material name="icub_skin"><color rgba="0.93 0.8 0.68 1"/></material>
     </visual>
     <collision name="palm">
-      <origin xyz="0.0375 0 0.01098" rpy="3.141592654 0 0"/>
-      <geometry><box size="0.06 0.06 0.03"/></geometry>
+      <origin xyz="0.04 0 0.01098" rpy="3.141592654 0 0"/>
+      <geometry><box size="0.055 0.06 0.03"/></geometry>
     </collision>
     <visual name="curled_fingers">
       <origin xyz="0.081 0.0095 0.01098" rpy="3.141592654 0 0"/>

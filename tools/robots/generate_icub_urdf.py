@@ -120,8 +120,9 @@ LIMITS_DEG = {
 }
 
 # Effort [N m], velocity [rad/s], damping [N m s/rad]: plausible values for an iCub-sized
-# robot (not measured; the official model has 50000 placeholders). Efforts are about 2-3x
-# the worst static gravity torque of this model; velocities near the robot's speeds.
+# robot (not measured; the official model has 50000 placeholders). Efforts are 2.4x (torso
+# pitch) to 30x (wrist) the worst static gravity torque of this model over its joint ranges;
+# velocities near the robot's speeds.
 DRIVE = {
     "torso_pitch": (60.0, 1.5, 0.5),
     "torso_roll": (60.0, 1.5, 0.5),
@@ -174,6 +175,7 @@ COLOURS = {  # rgba
 # Index fingertip and finger base in the hand DH frame (left; the right hand has z negated):
 # the extended index lies along +x of the hand frame, beside the palm edge (y < 0), 11 mm
 # from the palm surface (z = 0, palm normal -z on the left, +z on the right).
+UPPER_ARM_AXIS_OFFSET = (0.004, 0.001, 0.0)  # root frame at q = 0, left arm
 FINGER_RADIUS = 0.008
 FINGER_Y, FINGER_Z = -0.021, 0.011
 FINGER_X0, FINGER_TIP_X = 0.0, 0.082
@@ -449,7 +451,7 @@ def build_model():
 
     # --- waist and torso -------------------------------------------------------------
     links.append(Link("root_link", identity(), MASS["root_link"], [
-        box_root("waist", (-0.05, -0.07, -0.10), (0.05, 0.07, -0.01), "icub_grey")],
+        box_root("waist", (-0.05, -0.07, -0.10), (0.05, 0.07, -0.02), "icub_grey")],
         "waist; fixed base; x backward, y right, z up"))
 
     F = TORSO_F
@@ -458,12 +460,12 @@ def build_model():
         cylinder("torso_pitch_drive", (0.0, -0.035, 0.0), (0.0, 0.035, 0.0), 0.03, "icub_dark")]), F[-1])
     t2 = joint_link_frame(F[0], TORSO_ROWS[1][4])
     revolute("torso_roll", "torso_1", Link("torso_2", t2, MASS["torso_2"], [
-        cylinder("torso_roll_drive", (-0.038, 0.0, 0.032), (0.032, 0.0, 0.032), 0.025, "icub_dark")]), F[0])
+        sphere("torso_roll_drive", (0.0, 0.0, 0.032), 0.022, "icub_dark")]), F[0])
     # chest: placed like the official model's chest relative to the torso skin DH frame
     # (iCubTorso getH(2)); its origin lies on the torso_yaw axis (projected, a few um).
     X_R_chest = on_axis(mat_mul(F[2], inverse(from_xyz_rpy(*X_CHEST_TORSOH2))), F[1])
     revolute("torso_yaw", "torso_2", Link("chest", X_R_chest, MASS["chest"], [
-        box_root("chest", (-0.07, -0.072, 0.055), (0.05, 0.072, 0.235), "icub_white")],
+        box_root("chest", (-0.082, -0.069, 0.055), (0.05, 0.069, 0.235), "icub_white")],
         "frame as the official model's chest; torso skin: iCubTorso getH(2)"), F[1])
 
     # --- arms (left written out, right mirrored) --------------------------------------
@@ -478,8 +480,12 @@ def build_model():
             "shoulder_1": [cylinder("shoulder_pitch_drive", add(pos(L[2]), scale(z2, 0.055)),
                                     add(pos(L[2]), scale(z2, 0.078)), 0.025, "icub_dark")],
             "shoulder_2": [sphere("shoulder", pos(L[3]), 0.03, "icub_dark")],
-            "shoulder_3": [cylinder("upper_arm", add(pos(L[3]), scale(z4, 0.03)),
-                                    add(pos(L[3]), scale(z4, 0.14)), 0.035, "icub_white")],
+            # upper arm: radius 0.038, axis 4 mm behind the shoulder-yaw axis (fitted to the
+            # iCub upper-arm skin, left_arm_mesh.txt); it ends 0.125 m below the shoulder so
+            # that the forearm clears it over the whole elbow and prosup ranges
+            "shoulder_3": [cylinder("upper_arm", add(pos(L[3]), add(scale(z4, 0.03), UPPER_ARM_AXIS_OFFSET)),
+                                    add(pos(L[3]), add(scale(z4, 0.125), UPPER_ARM_AXIS_OFFSET)), 0.038,
+                                    "icub_white")],
             "elbow_1": [cylinder_on_axis("elbow", L[5], -0.025, 0.025, 0.022, "icub_dark")],
             # forearm: 0.135 m long, radius 0.037, axis 7 mm from the prosup axis (as the
             # covers of iCub 2.x); in getH(7) the forearm runs from the wrist along -y.
@@ -488,7 +494,7 @@ def build_model():
             "wrist_1": [sphere("wrist", pos(L[7]), 0.02, "icub_dark")],
             # hand frame getH(9): palm surface z = 0 (normal -z), fingers along +x
             "hand": [
-                box("palm", L[9], (-0.025, 0.0, 0.015), (0.06, 0.06, 0.03), "icub_skin"),
+                box("palm", L[9], (-0.0225, 0.0, 0.015), (0.055, 0.06, 0.03), "icub_skin"),
                 box("curled_fingers", L[9], (0.0185, 0.0095, 0.015), (0.027, 0.041, 0.026), "icub_skin"),
                 cylinder("thumb", apply(L[9], (-0.042, -0.034, 0.012)), apply(L[9], (-0.006, -0.034, 0.012)),
                          0.0085, "icub_skin"),
