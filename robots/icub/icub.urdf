@@ -65,12 +65,12 @@
       <inertia ixx="7.744e-05" ixy="0" ixz="0" iyy="7.744e-05" iyz="0" izz="7.744e-05"/>
     </inertial>
     <visual name="torso_roll_drive">
-      <origin xyz="0 0 0" rpy="0 -1.570796327 -1.570796327"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.022"/></geometry>
       <material name="icub_dark"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="torso_roll_drive">
-      <origin xyz="0 0 0" rpy="0 -1.570796327 -1.570796327"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.022"/></geometry>
     </collision>
   </link>
@@ -144,12 +144,12 @@
       <inertia ixx="8.64e-05" ixy="0" ixz="0" iyy="8.64e-05" iyz="0" izz="8.64e-05"/>
     </inertial>
     <visual name="shoulder">
-      <origin xyz="0 0 0" rpy="1.570796327 1.308996939 3.141592654"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.03"/></geometry>
       <material name="icub_dark"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="shoulder">
-      <origin xyz="0 0 0" rpy="1.570796327 1.308996939 3.141592654"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.03"/></geometry>
     </collision>
   </link>
@@ -266,12 +266,12 @@
       <inertia ixx="6.4e-06" ixy="0" ixz="0" iyy="6.4e-06" iyz="0" izz="6.4e-06"/>
     </inertial>
     <visual name="wrist">
-      <origin xyz="0 0 0" rpy="0 -1.570796327 0"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.02"/></geometry>
       <material name="icub_dark"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="wrist">
-      <origin xyz="0 0 0" rpy="0 -1.570796327 0"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.02"/></geometry>
     </collision>
   </link>
@@ -352,12 +352,12 @@
       <geometry><cylinder radius="0.008" length="0.074"/></geometry>
     </collision>
     <visual name="index_fingertip">
-      <origin xyz="0.074 0 0" rpy="1.570796327 0 -1.570796327"/>
+      <origin xyz="0.074 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.008"/></geometry>
       <material name="icub_skin"><color rgba="0.93 0.8 0.68 1"/></material>
     </visual>
     <collision name="index_fingertip">
-      <origin xyz="0.074 0 0" rpy="1.570796327 0 -1.570796327"/>
+      <origin xyz="0.074 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.008"/></geometry>
     </collision>
   </link>
@@ -413,12 +413,12 @@
       <inertia ixx="8.64e-05" ixy="0" ixz="0" iyy="8.64e-05" iyz="0" izz="8.64e-05"/>
     </inertial>
     <visual name="shoulder">
-      <origin xyz="0 0 0" rpy="1.570796327 -1.308996939 3.141592654"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.03"/></geometry>
       <material name="icub_dark"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="shoulder">
-      <origin xyz="0 0 0" rpy="1.570796327 -1.308996939 3.141592654"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.03"/></geometry>
     </collision>
   </link>
@@ -535,12 +535,12 @@
       <inertia ixx="6.4e-06" ixy="0" ixz="0" iyy="6.4e-06" iyz="0" izz="6.4e-06"/>
     </inertial>
     <visual name="wrist">
-      <origin xyz="0 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.02"/></geometry>
       <material name="icub_dark"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="wrist">
-      <origin xyz="0 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.02"/></geometry>
     </collision>
   </link>
@@ -621,12 +621,12 @@
       <geometry><cylinder radius="0.008" length="0.074"/></geometry>
     </collision>
     <visual name="index_fingertip">
-      <origin xyz="0.074 0 0" rpy="-1.570796327 0 1.570796327"/>
+      <origin xyz="0.074 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.008"/></geometry>
       <material name="icub_skin"><color rgba="0.93 0.8 0.68 1"/></material>
     </visual>
     <collision name="index_fingertip">
-      <origin xyz="0.074 0 0" rpy="-1.570796327 0 1.570796327"/>
+      <origin xyz="0.074 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.008"/></geometry>
     </collision>
   </link>
@@ -761,12 +761,12 @@
       <inertia ixx="1.176e-06" ixy="0" ixz="0" iyy="1.176e-06" iyz="0" izz="1.176e-06"/>
     </inertial>
     <visual name="eyeball">
-      <origin xyz="0 0 0" rpy="0 1.570796327 -1.570796327"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.014"/></geometry>
       <material name="icub_eye"><color rgba="0.05 0.05 0.05 1"/></material>
     </visual>
     <collision name="eyeball">
-      <origin xyz="0 0 0" rpy="0 1.570796327 -1.570796327"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.014"/></geometry>
     </collision>
   </link>
@@ -788,12 +788,12 @@
       <inertia ixx="1.176e-06" ixy="0" ixz="0" iyy="1.176e-06" iyz="0" izz="1.176e-06"/>
     </inertial>
     <visual name="eyeball">
-      <origin xyz="0 0 0" rpy="0 1.570796327 -1.570796327"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.014"/></geometry>
       <material name="icub_eye"><color rgba="0.05 0.05 0.05 1"/></material>
     </visual>
     <collision name="eyeball">
-      <origin xyz="0 0 0" rpy="0 1.570796327 -1.570796327"/>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.014"/></geometry>
     </collision>
   </link>

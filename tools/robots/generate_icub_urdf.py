@@ -695,6 +695,8 @@ def write_urdf(links, joints):
         X_LR = inverse(link.X_R0)
         for p in link.prims:
             X_LG = mat_mul(X_LR, p.X_RG)
+            if p.kind == "sphere":  # orientation is meaningless: write rpy 0
+                X_LG = trans(*pos(X_LG))
             rgba = COLOURS[p.material]
             w('    <visual name="%s">' % p.name)
             w("      " + origin_xml(X_LG))
