@@ -5,6 +5,15 @@
      robots/icub/README.md. SI units (m, kg, rad). Root frame: x backward, y right, z up. -->
 <robot name="icub">
 
+  <!-- fixed base: the waist is fixed to the world (placed by the world file) -->
+  <link name="world"/>
+
+  <joint name="world_to_root_link_joint" type="fixed">
+    <parent link="world"/>
+    <child link="root_link"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+
   <!-- waist; fixed base; x backward, y right, z up -->
   <link name="root_link">
     <inertial>

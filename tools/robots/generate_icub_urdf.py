@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates robots/icub/icub.urdf, periskin's own iCub upper body, from the iKin DH tables.
 
-The model: a fixed base at the waist (root_link), torso (3 joints), two 7-joint arms with a
+The model: a fixed base at the waist (root_link, fixed to a massless `world` link), torso (3 joints), two 7-joint arms with a
 hand carrying an extended index finger, a 3-joint neck and the eyes (common tilt, left and
 right pan). Joint names are those of the official iCub URDF models, so the same names work
 for both. The named frames l/r_forearm_dh_frame, l/r_hand_dh_frame and l/r_eye coincide with
@@ -657,6 +657,17 @@ def write_urdf(links, joints):
     visit("root_link")
     assert len(order) == len(links), "links not reachable from root_link"
     parent_joint = {j.child: j for j in joints}
+    # Fixed base, as in the Gazebo/ROS convention: a massless `world` link fixed to root_link
+    # (loaders merge it and fix the model to the world; the world file places root_link).
+    w("")
+    w("  <!-- fixed base: the waist is fixed to the world (placed by the world file) -->")
+    w('  <link name="world"/>')
+    w("")
+    w('  <joint name="world_to_root_link_joint" type="fixed">')
+    w('    <parent link="world"/>')
+    w('    <child link="root_link"/>')
+    w('    <origin xyz="0 0 0" rpy="0 0 0"/>')
+    w("  </joint>")
     for name in order:
         link = by_name[name]
         if name != "root_link":

@@ -164,6 +164,9 @@ TEST_F(icub_model, HasTheOfficialJointNames) {
   const std::set<std::string> got(kin_->dof_names().begin(), kin_->dof_names().end());
   EXPECT_EQ(got, expected);
   EXPECT_EQ(kin_->num_dofs(), 23);
+  // Fixed base: a massless `world` link fixed to root_link (Gazebo/ROS convention).
+  EXPECT_TRUE(model_->fixed_to_world);
+  EXPECT_EQ(model_->root_link, "root_link");
   for (const char* f : {"root_link", "chest", "l_upper_arm", "r_upper_arm", "l_forearm",
                         "r_forearm", "l_forearm_dh_frame", "r_forearm_dh_frame", "l_hand",
                         "r_hand", "l_hand_dh_frame", "r_hand_dh_frame", "l_hand_index_tip",
