@@ -733,7 +733,7 @@
     <origin xyz="-0.0509 0 0.08205" rpy="-1.570796327 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.523598776" upper="0.523598776" effort="1" velocity="6"/>
-    <dynamics damping="0.002" friction="0"/>
+    <dynamics damping="0.0002" friction="0"/>
   </joint>
 
   <link name="eyes_tilt_frame">
@@ -759,7 +759,7 @@
     <origin xyz="0 0 -0.034" rpy="0 -1.570796327 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.523598776" upper="0.959931089" effort="1" velocity="6"/>
-    <dynamics damping="0.002" friction="0"/>
+    <dynamics damping="0.0002" friction="0"/>
   </joint>
 
   <!-- iKin eye getH(7): camera optical frame (+z forward, +x right, +y down) -->
@@ -786,7 +786,7 @@
     <origin xyz="0 0 0.034" rpy="0 -1.570796327 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.959931089" upper="0.523598776" effort="1" velocity="6"/>
-    <dynamics damping="0.002" friction="0"/>
+    <dynamics damping="0.0002" friction="0"/>
   </joint>
 
   <!-- iKin eye getH(7): camera optical frame (+z forward, +x right, +y down) -->

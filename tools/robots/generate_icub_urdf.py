@@ -137,9 +137,9 @@ DRIVE = {
     "neck_pitch": (10.0, 3.0, 0.05),
     "neck_roll": (10.0, 3.0, 0.05),
     "neck_yaw": (10.0, 3.0, 0.05),
-    "eyes_tilt": (1.0, 6.0, 0.002),
-    "l_eye_pan_joint": (1.0, 6.0, 0.002),
-    "r_eye_pan_joint": (1.0, 6.0, 0.002),
+    "eyes_tilt": (1.0, 6.0, 0.0002),
+    "l_eye_pan_joint": (1.0, 6.0, 0.0002),
+    "r_eye_pan_joint": (1.0, 6.0, 0.0002),
 }
 
 # Link masses [kg]: rounded from the real robot's link masses (upper body about 15 kg with
