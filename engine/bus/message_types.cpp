@@ -2,6 +2,7 @@
 
 #include "engine/bus/msgs/body_states.h"
 #include "engine/bus/msgs/contacts.h"
+#include "engine/bus/msgs/joint_states.h"
 #include "engine/bus/msgs/object_event.h"
 
 namespace periskin::bus {
@@ -14,6 +15,7 @@ std::map<std::string, TopicFactory>& message_types() {
 // Built-in message types.
 PERISKIN_BUS_MESSAGE(msgs::BodyStates);
 PERISKIN_BUS_MESSAGE(msgs::Contacts);
+PERISKIN_BUS_MESSAGE(msgs::JointStates);
 PERISKIN_BUS_MESSAGE(msgs::ObjectEvent);
 
 }  // namespace periskin::bus

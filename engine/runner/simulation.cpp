@@ -13,6 +13,9 @@ using Clock = std::chrono::steady_clock;
 
 Simulation::Simulation(world::WorldSpec spec, fs::path output_dir)
     : spec_(std::move(spec)), output_dir_(std::move(output_dir)) {
+  std::error_code ec;
+  fs::create_directories(output_dir_, ec);
+  if (ec) throw core::InputError(output_dir_.string() + ": cannot create output folder: " + ec.message());
   world_ = std::make_unique<world::PhysicsWorld>(spec_.physics);
   for (const auto& o : spec_.objects) world_->add_object(o);
   for (size_t i = 0; i < spec_.robots.size(); ++i) {

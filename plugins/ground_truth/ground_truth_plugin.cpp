@@ -6,10 +6,13 @@
 // Parameters:
 //   bodies   string list  names of bodies to publish; empty = every body      (default [])
 //   contacts bool         also publish world/contacts                         (default true)
-// Topics out: world/bodies (msgs::BodyStates), world/contacts (msgs::Contacts).
+// Topics out: world/bodies (msgs::BodyStates), world/contacts (msgs::Contacts),
+//             robot/<name>/joints (msgs::JointStates) for every robot.
 #include "engine/bus/msgs/body_states.h"
 #include "engine/bus/msgs/contacts.h"
+#include "engine/bus/msgs/joint_states.h"
 #include "engine/plugin/registry.h"
+#include "engine/robot/sim_robot.h"
 
 namespace periskin::plugins {
 
@@ -31,6 +34,9 @@ class GroundTruthPlugin : public plugin::Plugin {
     with_contacts_ = ctx.params().get_bool("contacts");
     bodies_pub_ = ctx.bus().advertise<msgs::BodyStates>("world/bodies");
     if (with_contacts_) contacts_pub_ = ctx.bus().advertise<msgs::Contacts>("world/contacts");
+    for (const auto& r : ctx.world().robot_names()) {
+      joints_pub_.emplace_back(r, ctx.bus().advertise<msgs::JointStates>("robot/" + r + "/joints"));
+    }
   }
 
   void post_step(plugin::PostStepContext& ctx) override {
@@ -55,6 +61,17 @@ class GroundTruthPlugin : public plugin::Plugin {
       }
     }
     bodies_pub_.publish(std::move(states));
+    for (auto& [name, pub] : joints_pub_) {
+      const robot::SimRobot& r = w.robot(name);
+      msgs::JointStates js;
+      js.robot = name;
+      js.names = r.kinematics().dof_names();
+      const Eigen::VectorXd q = r.joint_positions(), v = r.joint_velocities(), tau = r.joint_torques();
+      js.q.assign(q.data(), q.data() + q.size());
+      js.v.assign(v.data(), v.data() + v.size());
+      js.tau.assign(tau.data(), tau.data() + tau.size());
+      pub.publish(std::move(js));
+    }
     if (with_contacts_) {
       msgs::Contacts cs;
       for (const auto& c : w.contacts()) {
@@ -84,6 +101,7 @@ class GroundTruthPlugin : public plugin::Plugin {
   bool with_contacts_ = true;
   bus::Publisher<msgs::BodyStates> bodies_pub_;
   bus::Publisher<msgs::Contacts> contacts_pub_;
+  std::vector<std::pair<std::string, bus::Publisher<msgs::JointStates>>> joints_pub_;
   int64_t published_ = 0;
   size_t max_contacts_ = 0;
 };

@@ -40,9 +40,6 @@ int run(const RunOptions& o) {
   std::filesystem::path out = !o.out.empty()           ? std::filesystem::path(o.out)
                               : !spec.outputs.dir.empty() ? spec.outputs.dir
                                                           : std::filesystem::path("out") / spec.name;
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw core::InputError(out.string() + ": cannot create output folder: " + ec.message());
 
   runner::Simulation sim(std::move(spec), out);
   const bool progress = !o.no_progress && ::isatty(2);

@@ -1,0 +1,1 @@
+periskin_add_plugin(NAME joint_trajectory SOURCES joint_trajectory_plugin.cpp)
