@@ -4,6 +4,7 @@
 #include "engine/bus/msgs/contacts.h"
 #include "engine/bus/msgs/joint_states.h"
 #include "engine/bus/msgs/object_event.h"
+#include "engine/bus/msgs/taxel_activations.h"
 
 namespace periskin::bus {
 
@@ -17,5 +18,6 @@ PERISKIN_BUS_MESSAGE(msgs::BodyStates);
 PERISKIN_BUS_MESSAGE(msgs::Contacts);
 PERISKIN_BUS_MESSAGE(msgs::JointStates);
 PERISKIN_BUS_MESSAGE(msgs::ObjectEvent);
+PERISKIN_BUS_MESSAGE(msgs::TaxelActivations);
 
 }  // namespace periskin::bus
