@@ -1,0 +1,22 @@
+# plugins/pps: the peripersonal-space learner core (library periskin_pps_core), used by
+# the `periskin learn`, `periskin pps-plot` and `periskin bench pps` commands and, later,
+# by the engine-facing pps plugin. Unit tests: test/*_test.cpp -> pps_test (label unit).
+
+file(GLOB pps_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(periskin_pps_core STATIC ${pps_core_sources})
+target_link_libraries(periskin_pps_core PUBLIC periskin)
+target_include_directories(periskin_pps_core PUBLIC ${CMAKE_SOURCE_DIR})
+set_property(GLOBAL APPEND PROPERTY PERISKIN_CLI_LIBS periskin_pps_core)
+
+if(PERISKIN_BUILD_TESTS)
+  file(GLOB pps_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
+  # As periskin_add_gtest, plus a "pps." prefix on every discovered case so that
+  # `ctest -R pps` selects exactly these tests.
+  add_executable(pps_test ${pps_test_sources})
+  target_link_libraries(pps_test PRIVATE periskin_pps_core periskin_test_support GTest::gtest_main)
+  gtest_discover_tests(pps_test
+    TEST_PREFIX "pps."
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES LABELS "unit" TIMEOUT 600
+    DISCOVERY_TIMEOUT 60)
+endif()
