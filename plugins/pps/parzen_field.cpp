@@ -52,17 +52,19 @@ std::vector<double> kernel_centers_ttc(const RepresentationParams& p) {
 
 double parzen_sum_direct(const TaxelHistogram& h, const RepresentationParams& p, double d,
                          double ttc) {
-  const auto cd = kernel_centers_d(p);
-  const auto ct = kernel_centers_ttc(p);
-  const double sd = p.sigma_factor * p.d_bin_width();
+  const double off = p.kernel_placement == KernelPlacement::kBinCenter ? 0.5 : 0.0;
+  const double bwd = p.d_bin_width();
+  const double sd = p.sigma_factor * bwd;
   const bool two_d = p.modality == Modality::kDistanceTtc;
-  const double st = two_d ? p.sigma_factor * p.ttc_bin_width() : 1.0;
+  const double bwt = two_d ? p.ttc_bin_width() : 1.0;
+  const double st = two_d ? p.sigma_factor * bwt : 1.0;
   double s = 0.0;
   for (int i = 0; i < h.d_bins(); ++i) {
     for (int j = 0; j < h.ttc_bins(); ++j) {
       const double r = h.estimate(i * h.ttc_bins() + j, p.min_count);
       if (r == 0.0) continue;
-      s += r * gauss(d, cd[i], sd) * (two_d ? gauss(ttc, ct[j], st) : 1.0);
+      s += r * gauss(d, p.d_min_m + (i + off) * bwd, sd) *
+           (two_d ? gauss(ttc, p.ttc_min_s + (j + off) * bwt, st) : 1.0);
     }
   }
   return s;
@@ -200,9 +202,18 @@ double ParzenCache::activation(double d, double ttc, const SmoothingTables& t) c
   const auto& p = t.params();
   if (all_zero_ || !in_range(p, d, ttc)) return 0.0;
   const int nd = t.d_kernels(), nt = t.ttc_kernels();
-  double kd[64], kt[64];
   double s = 0.0;
-  if (nd <= 64 && nt <= 64) {
+  if (nt == 4 && nd <= 64) {
+    // The paper's 4 TTC bins: fixed-width inner loop (vectorises).
+    alignas(32) double kd[64];
+    alignas(32) double kt[4];
+    t.kernels_d(d, kd);
+    t.kernels_ttc(ttc, kt);
+    const double* w = weights_.data();
+    for (int i = 0; i < nd; ++i, w += 4)
+      s += kd[i] * (w[0] * kt[0] + w[1] * kt[1] + w[2] * kt[2] + w[3] * kt[3]);
+  } else if (nd <= 64 && nt <= 64) {
+    double kd[64], kt[64];
     t.kernels_d(d, kd);
     t.kernels_ttc(ttc, kt);
     for (int i = 0; i < nd; ++i) {
