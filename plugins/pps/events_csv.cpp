@@ -121,7 +121,7 @@ std::vector<StimulusEvent> read_events_csv(const std::filesystem::path& path) {
 
 std::string events_to_csv(const std::vector<StimulusEvent>& events) {
   std::ostringstream o;
-  o.precision(9);
+  o.precision(17);  // round-trips doubles exactly
   o << "event,t,x,y,z,vx,vy,vz,touched\n";
   for (const auto& e : events)
     for (const auto& s : e.samples)
