@@ -6,6 +6,8 @@ file(GLOB pps_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(periskin_pps_core STATIC ${pps_core_sources})
 target_link_libraries(periskin_pps_core PUBLIC periskin)
 target_include_directories(periskin_pps_core PUBLIC ${CMAKE_SOURCE_DIR})
+# Where landscape_plot.cpp finds tools/plot/pps_landscape.py (PERISKIN_TOOLS_DIR overrides).
+target_compile_definitions(periskin_pps_core PRIVATE PERISKIN_PPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_property(GLOBAL APPEND PROPERTY PERISKIN_CLI_LIBS periskin_pps_core)
 
 if(PERISKIN_BUILD_TESTS)
@@ -19,4 +21,11 @@ if(PERISKIN_BUILD_TESTS)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES LABELS "unit" TIMEOUT 600
     DISCOVERY_TIMEOUT 60)
+endif()
+
+# End-to-end CLI checks (pps-montecarlo, learn, pps-plot, exit codes). periskin_cli is
+# defined later (tools/), which generator expressions allow.
+if(PERISKIN_BUILD_TESTS)
+  add_test(NAME pps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_test.sh $<TARGET_FILE:periskin_cli>)
+  set_tests_properties(pps.cli PROPERTIES LABELS "unit" TIMEOUT 120)
 endif()

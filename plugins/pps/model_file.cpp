@@ -3,6 +3,7 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 #include "plugins/pps/json_fields.h"
+#include "plugins/pps/original_ini.h"
 
 namespace periskin::pps {
 
@@ -146,6 +147,11 @@ void save_model(const PpsModel& model, const std::filesystem::path& path,
 PpsModel load_model(const std::filesystem::path& path) {
   const std::string text = core::read_file(path);
   return model_from_json(parse_json_text(text, path.string()), path.string());
+}
+
+PpsModel load_model_any(const std::filesystem::path& path) {
+  if (path.extension() == ".ini") return import_original_ini(path);
+  return load_model(path);
 }
 
 }  // namespace periskin::pps

@@ -38,6 +38,8 @@ PpsModel model_from_json(const nlohmann::json& j, const std::string& where);
 void save_model(const PpsModel& model, const std::filesystem::path& path,
                 const nlohmann::json& meta = nullptr);
 PpsModel load_model(const std::filesystem::path& path);
+/// load_model, or import_original_ini for a path ending in ".ini".
+PpsModel load_model_any(const std::filesystem::path& path);
 /// Parses JSON text, turning parse errors into core::InputError "file:line:col: ...".
 nlohmann::json parse_json_text(const std::string& text, const std::string& where);
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "plugins/pps/json_fields.h"
+
 namespace periskin::pps {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -81,6 +83,61 @@ Mat3 taxel_frame_from_normal(const Vec3& n_L) {
   R.col(1) = y;
   R.col(2) = z;
   return R;
+}
+
+nlohmann::json to_json(const GeometryParams& g) {
+  const char* shape = g.rf.shape == ReceptiveFieldShape::kNone       ? "none"
+                      : g.rf.shape == ReceptiveFieldShape::kCone2014 ? "cone_2014"
+                                                                     : "sector_head";
+  return {{"convention", g.convention == DistanceConvention::kEuclidean ? "euclidean" : "along_trajectory"},
+          {"stimulus_radius_m", g.stimulus_radius_m},
+          {"distance_offset_m", g.distance_offset_m},
+          {"rf",
+           {{"shape", shape},
+            {"half_angle_deg", g.rf.half_angle_deg},
+            {"near_skin_height_m", g.rf.near_skin_height_m},
+            {"near_skin_radius_m", g.rf.near_skin_radius_m},
+            {"apex_radius_m", g.rf.apex_radius_m},
+            {"d_min_m", g.rf.d_min_m},
+            {"d_max_m", g.rf.d_max_m}}}};
+}
+
+GeometryParams geometry_params_from_json(const nlohmann::json& j, const std::string& where,
+                                         const GeometryParams& base) {
+  detail::JsonFields f(j, where);
+  GeometryParams g = base;
+  std::string s;
+  if (f.has("convention")) {
+    f.get("convention", s);
+    if (s == "euclidean") g.convention = DistanceConvention::kEuclidean;
+    else if (s == "along_trajectory") g.convention = DistanceConvention::kAlongTrajectory;
+    else f.fail("convention", "\"euclidean\" or \"along_trajectory\"", j.at("convention"));
+  }
+  f.get("stimulus_radius_m", g.stimulus_radius_m);
+  f.get("distance_offset_m", g.distance_offset_m);
+  if (f.has("rf")) {
+    const auto& jr = f.raw("rf");
+    detail::JsonFields r(jr, where + ": rf");
+    if (r.has("shape")) {
+      r.get("shape", s);
+      if (s == "none") g.rf.shape = ReceptiveFieldShape::kNone;
+      else if (s == "cone_2014") g.rf.shape = ReceptiveFieldShape::kCone2014;
+      else if (s == "sector_head") g.rf.shape = ReceptiveFieldShape::kSectorHead;
+      else r.fail("shape", "\"none\", \"cone_2014\" or \"sector_head\"", jr.at("shape"));
+    }
+    r.get("half_angle_deg", g.rf.half_angle_deg);
+    r.get("near_skin_height_m", g.rf.near_skin_height_m);
+    r.get("near_skin_radius_m", g.rf.near_skin_radius_m);
+    r.get("apex_radius_m", g.rf.apex_radius_m);
+    r.get("d_min_m", g.rf.d_min_m);
+    r.get("d_max_m", g.rf.d_max_m);
+    r.finish();
+    if (!(g.rf.half_angle_deg > 0 && g.rf.half_angle_deg < 90))
+      throw core::InputError(where + ": rf: half_angle_deg in (0, 90) expected");
+    if (!(g.rf.d_min_m < g.rf.d_max_m)) throw core::InputError(where + ": rf: d_min_m < d_max_m expected");
+  }
+  f.finish();
+  return g;
 }
 
 }  // namespace periskin::pps

@@ -27,6 +27,9 @@
 #pragma once
 
 #include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "engine/core/frames.h"
 
@@ -51,6 +54,14 @@ struct GeometryParams {
   double distance_offset_m = 0.0;
   ReceptiveFieldParams rf;
 };
+
+/// JSON form: {"convention": "euclidean"|"along_trajectory", "stimulus_radius_m",
+/// "distance_offset_m", "rf": {"shape": "none"|"cone_2014"|"sector_head", "half_angle_deg",
+/// "near_skin_height_m", "near_skin_radius_m", "apex_radius_m", "d_min_m", "d_max_m"}}.
+nlohmann::json to_json(const GeometryParams& g);
+/// Strict (unknown keys and bad values are core::InputError naming `where`).
+GeometryParams geometry_params_from_json(const nlohmann::json& j, const std::string& where,
+                                         const GeometryParams& base = {});
 
 struct DistanceTtc {
   double d = 0.0;    // [m]
