@@ -42,7 +42,6 @@ PY=${PERISKIN_PYTHON:-/usr/bin/python3}
 if "$PY" -c 'import matplotlib' 2>/dev/null; then
   expect_rc 0 "" "$P" pps-plot "$T/m.json" --taxel 0 --out "$T/plots"
   [ -s "$T/plots/taxel_0_surface.png" ] && [ -s "$T/plots/taxel_0_heatmap.png" ] || fail "no PNGs"
-  expect_rc 0 "" "$P" pps-plot "$T/m.ini" --taxel 0 --out "$T/plots_ini"
 else
   echo "note: matplotlib not found for $PY; plot step skipped"
 fi

@@ -208,6 +208,9 @@ TEST(OriginalIni, ImportsThe1DFiles) {
       import_original_ini(test::shared_dir() / "reference/pps-original/taxels1D_45cmRF_skinV2_perfect_all.ini");
   EXPECT_DOUBLE_EQ(v2.params().d_max_m, 0.45);
   EXPECT_EQ(v2.part("l_forearm").taxels.size(), 24u);
+  // 1D export and re-import, and the JSON round trip of a 1D model.
+  expect_same_counts(m, model_from_original_ini(model_to_original_ini(m), "exported1d.ini"));
+  expect_same_counts(v2, model_from_json(model_to_json(v2), "v2.json"));
 }
 
 std::string ini_error(const std::string& text) {
