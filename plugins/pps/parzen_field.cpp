@@ -138,41 +138,17 @@ SmoothingTables::SmoothingTables(const RepresentationParams& p, int nodes_per_si
   }
 }
 
-namespace {
-inline void lerp_row(const double* table, int nodes, int width, double u, double* out) {
-  int n = static_cast<int>(u);
-  if (n < 0) n = 0;
-  if (n > nodes - 2) n = nodes - 2;
-  const double f = u - n;
-  const double* a = table + static_cast<size_t>(n) * width;
-  const double* b = a + width;
-  for (int k = 0; k < width; ++k) out[k] = a[k] + f * (b[k] - a[k]);
-}
-}  // namespace
-
-void SmoothingTables::kernels_d(double d, double* out) const {
-  lerp_row(table_d_.data(), nodes_d_, nd_, (d - params_.d_min_m) * inv_hd_, out);
-}
-
-void SmoothingTables::kernels_ttc(double ttc, double* out) const {
-  if (params_.modality == Modality::kDistanceOnly) {
-    out[0] = 1.0;
-    return;
-  }
-  lerp_row(table_t_.data(), nodes_t_, nt_, (ttc - params_.ttc_min_s) * inv_ht_, out);
-}
-
 // --- ParzenCache ---------------------------------------------------------------------------
 
 void ParzenCache::update(const TaxelHistogram& h, const SmoothingTables& t) {
   if (fresh(h)) return;
   const auto& p = t.params();
   const int nd = t.d_kernels(), nt = t.ttc_kernels();
-  weights_.assign(static_cast<size_t>(nd) * nt, 0.0);
+  std::vector<double> r(static_cast<size_t>(nd) * nt, 0.0);
   double max_r = 0.0;
   for (int b = 0; b < nd * nt; ++b) {
-    weights_[b] = h.estimate(b, p.min_count);
-    max_r = std::max(max_r, weights_[b]);
+    r[b] = h.estimate(b, p.min_count);
+    max_r = std::max(max_r, r[b]);
   }
   // Field maximum over the normaliser grid: G_d R G_t^T, via the row products.
   std::vector<double> row(nt);
@@ -182,7 +158,7 @@ void ParzenCache::update(const TaxelHistogram& h, const SmoothingTables& t) {
       const double* gd = &t.grid_d()[static_cast<size_t>(k) * nd];
       std::fill(row.begin(), row.end(), 0.0);
       for (int i = 0; i < nd; ++i)
-        for (int j = 0; j < nt; ++j) row[j] += gd[i] * weights_[i * nt + j];
+        for (int j = 0; j < nt; ++j) row[j] += gd[i] * r[i * nt + j];
       for (int l = 0; l < t.grid_ttc_nodes(); ++l) {
         const double* gt = &t.grid_ttc()[static_cast<size_t>(l) * nt];
         double s = 0.0;
@@ -192,42 +168,24 @@ void ParzenCache::update(const TaxelHistogram& h, const SmoothingTables& t) {
     }
   }
   scale_ = scale_from(max_r, m, p.normalization);
-  for (double& w : weights_) w *= scale_;
+  weights_.resize(r.size());
+  for (size_t b = 0; b < r.size(); ++b) weights_[b] = static_cast<float>(r[b] * scale_);
   all_zero_ = scale_ == 0.0;
   built_ = true;
   revision_ = h.revision();
 }
 
-double ParzenCache::activation(double d, double ttc, const SmoothingTables& t) const {
-  const auto& p = t.params();
-  if (all_zero_ || !in_range(p, d, ttc)) return 0.0;
+double ParzenCache::activation_general(double d, double ttc, const SmoothingTables& t) const {
   const int nd = t.d_kernels(), nt = t.ttc_kernels();
+  std::vector<float> vd(nd), vt(nt);
+  t.kernels_d(d, vd.data());
+  t.kernels_ttc(ttc, vt.data());
   double s = 0.0;
-  if (nt == 4 && nd <= 64) {
-    // The paper's 4 TTC bins: fixed-width inner loop (vectorises).
-    alignas(32) double kd[64];
-    alignas(32) double kt[4];
-    t.kernels_d(d, kd);
-    t.kernels_ttc(ttc, kt);
-    const double* w = weights_.data();
-    for (int i = 0; i < nd; ++i, w += 4)
-      s += kd[i] * (w[0] * kt[0] + w[1] * kt[1] + w[2] * kt[2] + w[3] * kt[3]);
-  } else if (nd <= 64 && nt <= 64) {
-    double kd[64], kt[64];
-    t.kernels_d(d, kd);
-    t.kernels_ttc(ttc, kt);
-    for (int i = 0; i < nd; ++i) {
-      double r = 0.0;
-      const double* w = &weights_[static_cast<size_t>(i) * nt];
-      for (int j = 0; j < nt; ++j) r += w[j] * kt[j];
-      s += kd[i] * r;
-    }
-  } else {
-    std::vector<double> vd(nd), vt(nt);
-    t.kernels_d(d, vd.data());
-    t.kernels_ttc(ttc, vt.data());
-    for (int i = 0; i < nd; ++i)
-      for (int j = 0; j < nt; ++j) s += vd[i] * weights_[static_cast<size_t>(i) * nt + j] * vt[j];
+  for (int i = 0; i < nd; ++i) {
+    double r = 0.0;
+    const float* w = &weights_[static_cast<size_t>(i) * nt];
+    for (int j = 0; j < nt; ++j) r += w[j] * vt[j];
+    s += vd[i] * r;
   }
   return std::clamp(s, 0.0, 1.0);
 }
