@@ -32,6 +32,12 @@ echo '{"representation": {"d_bins": -1}}' > "$T/badp.json"
 expect_rc 2 "d_bins" "$P" learn --events "$T/ev.csv" --params "$T/badp.json" --out "$T/x.json"
 expect_rc 2 "preset" "$P" learn --events "$T/ev.csv" --preset nonsense --out "$T/x.json"
 
+# Offset analysis (Fig 8) on the learned model; a 1D model is refused.
+expect_rc 0 '"regression_offset_m"' "$P" pps-offsets "$T/m.json" --out "$T/off.json"
+[ -s "$T/off.json" ] || fail "offsets JSON not written"
+expect_rc 0 "" "$P" learn --events "$T/ev.csv" --preset distance-only --out "$T/m1d.json"
+expect_rc 2 "needs a 2D" "$P" pps-offsets "$T/m1d.json"
+
 # Bad model files.
 head -c 200 "$T/m.json" > "$T/trunc.json"
 expect_rc 2 "trunc.json:" "$P" pps-plot "$T/trunc.json" --taxel 0 --out "$T/plots"
