@@ -4,6 +4,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/rng.h"
+#include "plugins/pps/json_fields.h"
 
 namespace periskin::pps {
 namespace {
@@ -69,6 +70,58 @@ nlohmann::json to_json(const MonteCarloParams& p) {
           {"offset_m", {p.offset_m.x(), p.offset_m.y(), p.offset_m.z()}},
           {"offset_mode", p.offset_mode == OffsetMode::kDistance ? "distance" : "position"},
           {"convention", p.convention == DistanceConvention::kEuclidean ? "euclidean" : "along_trajectory"}};
+}
+
+MonteCarloParams montecarlo_params_from_json(const nlohmann::json& j, const std::string& where,
+                                             const MonteCarloParams& base) {
+  detail::JsonFields f(j, where);
+  MonteCarloParams p = base;
+  std::string s;
+  f.get("num_objects", p.num_objects);
+  f.get("start_distance_min_m", p.start_distance_min_m);
+  f.get("start_distance_max_m", p.start_distance_max_m);
+  f.get("start_polar_max_deg", p.start_polar_max_deg);
+  if (f.has("landing")) {
+    f.get("landing", s);
+    if (s == "half_normal_radius") p.landing = LandingModel::kHalfNormalRadius;
+    else if (s == "gaussian_per_axis") p.landing = LandingModel::kGaussianPerAxis;
+    else f.fail("landing", "\"half_normal_radius\" or \"gaussian_per_axis\"", j.at("landing"));
+  }
+  f.get("landing_sigma_m", p.landing_sigma_m);
+  f.get("speed_min_mps", p.speed_min_mps);
+  f.get("speed_max_mps", p.speed_max_mps);
+  f.get("sample_period_s", p.sample_period_s);
+  f.get("max_samples", p.max_samples);
+  f.get("taxel_radius_m", p.taxel_radius_m);
+  f.get("positive_radius_m", p.positive_radius_m);
+  f.get("neighbour_distance_m", p.neighbour_distance_m);
+  f.get("neighbour_radius_m", p.neighbour_radius_m);
+  f.get("misses_are_negative", p.misses_are_negative);
+  f.get("position_noise_sd_m", p.position_noise_sd_m);
+  f.get("velocity_noise_sd_mps", p.velocity_noise_sd_mps);
+  if (f.has("offset_m")) {
+    const auto& o = f.raw("offset_m");
+    if (!o.is_array() || o.size() != 3) f.fail("offset_m", "[x, y, z] in m", o);
+    for (int k = 0; k < 3; ++k) {
+      if (!o[k].is_number()) f.fail("offset_m", "[x, y, z] numbers", o);
+      p.offset_m[k] = o[k].get<double>();
+    }
+  }
+  if (f.has("offset_mode")) {
+    f.get("offset_mode", s);
+    if (s == "distance") p.offset_mode = OffsetMode::kDistance;
+    else if (s == "position") p.offset_mode = OffsetMode::kPosition;
+    else f.fail("offset_mode", "\"distance\" or \"position\"", j.at("offset_mode"));
+  }
+  if (f.has("convention")) {
+    f.get("convention", s);
+    if (s == "euclidean") p.convention = DistanceConvention::kEuclidean;
+    else if (s == "along_trajectory") p.convention = DistanceConvention::kAlongTrajectory;
+    else f.fail("convention", "\"euclidean\" or \"along_trajectory\"", j.at("convention"));
+  }
+  f.finish();
+  p.validate(where);
+  return p;
 }
 
 std::vector<McObject> generate_montecarlo(const MonteCarloParams& p, uint64_t seed) {

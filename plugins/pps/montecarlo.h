@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -81,6 +82,9 @@ struct MonteCarloParams {
 };
 
 nlohmann::json to_json(const MonteCarloParams& p);
+/// Strict: the keys of to_json(); unknown keys and invalid values are core::InputError.
+MonteCarloParams montecarlo_params_from_json(const nlohmann::json& j, const std::string& where,
+                                             const MonteCarloParams& base = {});
 
 struct McObject {
   int index = 0;

@@ -78,14 +78,14 @@ TaxelOffset taxel_offset(const PpsModel& model, int part_index, int taxel_index,
         const double d = p.d_min_m + k * p.d_bin_width() / R;
         const double ttc = p.ttc_min_s + l * p.ttc_bin_width() / R;
         add(ttc, d, model.activation(part_index, taxel_index, d, ttc));
-    // The field has no counts: apply min_count through the bins the node lies in.
+      }
+    // The field has no counts: apply min_count through the bins the nodes lie in.
     if (min_count > 1) {
-      for (size_t k = 0; k < xs.size(); ++k) {
-        const auto b = t.histogram.bin_of(ys[k] * sy, xs[k] * sx, p);
-        if (!b || t.histogram.positive(*b) + t.histogram.negative(*b) < min_count) ws[k] = 0.0;
+      for (size_t n = 0; n < xs.size(); ++n) {
+        const auto b = t.histogram.bin_of(ys[n] * sy, xs[n] * sx, p);
+        if (!b || t.histogram.positive(*b) + t.histogram.negative(*b) < min_count) ws[n] = 0.0;
       }
     }
-      }
   }
   const LineFit f = weighted_orthogonal_fit(xs, ys, ws);
   out.total_weight = f.total_weight;

@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "engine/core/error.h"
 #include "plugins/pps/montecarlo.h"
+#include "plugins/pps/montecarlo_run.h"
 #include "plugins/pps/offset_analysis.h"
 
 namespace periskin::pps {
@@ -103,6 +105,42 @@ TEST(MonteCarlo, EventsCsvRoundTripLearnsTheSameCounts) {
   // 17 significant digits: the doubles round-trip exactly.
   EXPECT_EQ(ha.positives(), hb.positives());
   EXPECT_EQ(ha.negatives(), hb.negatives());
+}
+
+TEST(MonteCarlo, ParamsJsonAndScenarioRunner) {
+  const MonteCarloParams f3 = MonteCarloParams::fig3();
+  const MonteCarloParams back = montecarlo_params_from_json(to_json(f3), "mc");
+  EXPECT_EQ(to_json(back), to_json(f3));
+  EXPECT_THROW(montecarlo_params_from_json({{"speed_min_mps", -1.0}}, "mc"), core::InputError);
+  EXPECT_THROW(montecarlo_params_from_json({{"colour", 1}}, "mc"), core::InputError);
+  MonteCarloParams small = f3;
+  small.num_objects = 100;
+  const auto run = run_montecarlo(small, 3);
+  EXPECT_EQ(run.positives + run.neighbours + run.misses, 100);
+  const auto j = to_json(run);
+  EXPECT_TRUE(j["taxels"]["taxel/0"].contains("regression_offset_m"));
+  EXPECT_EQ(j["learning"]["events"].get<int>(), 100);
+}
+
+TEST(OffsetAnalysis, SmoothedFieldSourceAndMinCount) {
+  MonteCarloParams mc = MonteCarloParams::fig2();
+  mc.num_objects = 100;
+  PpsModel m = make_single_taxel_model();
+  learn_events(m, montecarlo_events(generate_montecarlo(mc, 4), mc), {}, montecarlo_geometry(mc));
+  RegressionParams rp;
+  rp.source = RegressionParams::Source::kSmoothedField;
+  const auto all = taxel_offset(m, 0, 0, rp);
+  ASSERT_TRUE(all.valid);
+  rp.min_count = 50;
+  const auto strict = taxel_offset(m, 0, 0, rp);
+  EXPECT_GT(strict.total_weight, 0.0);
+  EXPECT_LT(strict.total_weight, all.total_weight);
+  rp = RegressionParams{};
+  rp.weight = RegressionParams::Weight::kEstimate;  // the paper's literal weights run too
+  EXPECT_TRUE(taxel_offset(m, 0, 0, rp).valid);
+  // A distance-only model has no TTC axis: no fit.
+  PpsModel m1 = make_single_taxel_model(RepresentationParams::distance_only());
+  EXPECT_FALSE(taxel_offset(m1, 0, 0).valid);
 }
 
 TEST(OffsetAnalysis, OrthogonalFitOfAKnownLine) {
