@@ -1,0 +1,135 @@
+#include "engine/skin/proximity_sensor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/skin/pps_quantities.h"
+#include "engine/skin/shape_queries.h"
+#include "engine/skin/taxel_frame.h"
+
+namespace periskin::skin {
+
+ProximitySensor::ProximitySensor(const SkinLayout& layout, ProximityOptions options)
+    : options_(std::move(options)) {
+  const auto dirs_T = options_.rf.ray_directions();
+  rays_ = static_cast<int>(dirs_T.size());
+  cos_half_ = std::cos(options_.rf.half_angle);
+  sin_half_ = std::sin(options_.rf.half_angle);
+  for (const auto& t : layout.taxels()) {
+    if (t.thermal) continue;
+    ids_.push_back(t.id);
+    p_P_.push_back(t.p_PT);
+    n_P_.push_back(t.n_P);
+    const Pose X_PT = taxel_pose(t.p_PT, t.n_P);
+    R_PT_.push_back(X_PT.linear());
+    for (const auto& d : dirs_T) dirs_P_.push_back(X_PT.linear() * d);
+  }
+  // Clusters of consecutive taxels (layout files keep a module's taxels together).
+  const int n = num_taxels();
+  const int size = std::max(1, options_.cluster_size);
+  for (int b = 0; b < n; b += size) {
+    Cluster c;
+    c.begin = b;
+    c.end = std::min(n, b + size);
+    for (int i = c.begin; i < c.end; ++i) c.c += p_P_[static_cast<size_t>(i)];
+    c.c /= (c.end - c.begin);
+    for (int i = c.begin; i < c.end; ++i) c.r = std::max(c.r, (p_P_[static_cast<size_t>(i)] - c.c).norm());
+    clusters_.push_back(c);
+  }
+  if (n > 0) {
+    for (const auto& p : p_P_) center_P_ += p;
+    center_P_ /= n;
+    for (const auto& p : p_P_) radius_ = std::max(radius_, (p - center_P_).norm());
+  }
+}
+
+void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP,
+                            const std::vector<Stimulus>& stimuli, ProximityResult& out) const {
+  out.clear();
+  const double range = options_.rf.range;
+  const Pose X_PW = X_WP.inverse();
+  const Mat3& R_WP = X_WP.linear();
+
+  // Stimuli in P, culled by the part's bounding sphere.
+  local_.clear();
+  for (size_t k = 0; k < stimuli.size(); ++k) {
+    const Stimulus& s = stimuli[k];
+    Local l;
+    l.index = static_cast<int>(k);
+    l.s = &s;
+    const Pose X_PS = X_PW * s.X_WS;
+    l.c_P = X_PS.translation();
+    l.R_SP = X_PS.linear().transpose();
+    l.reach = range + s.bounding_radius;
+    if ((l.c_P - center_P_).norm() <= radius_ + l.reach) local_.push_back(l);
+  }
+  if (local_.empty()) return;
+
+  for (const Cluster& cl : clusters_) {
+    near_.clear();
+    for (const Local& l : local_) {
+      if ((l.c_P - cl.c).squaredNorm() <= (cl.r + l.reach) * (cl.r + l.reach)) near_.push_back(&l);
+    }
+    if (near_.empty()) continue;
+    for (int i = cl.begin; i < cl.end; ++i) {
+      const size_t ui = static_cast<size_t>(i);
+      const Vec3& p = p_P_[ui];
+      const Vec3& n = n_P_[ui];
+      double best = std::numeric_limits<double>::infinity();
+      int best_k = -1;
+      for (const Local* l : near_) {
+        // Cone of the field against the stimulus bounding sphere (no trigonometry):
+        // accept when angle(v, n) <= half_angle + asin(R / |v|).
+        const Vec3 v = l->c_P - p;
+        const double dist2 = v.squaredNorm();
+        if (dist2 > l->reach * l->reach) continue;
+        const double R = l->s->bounding_radius;
+        const double dist = std::sqrt(dist2);
+        if (dist > R) {
+          const double sin_b = R / dist;
+          const double cos_b = std::sqrt(1.0 - sin_b * sin_b);
+          const double cos_sum = cos_half_ * cos_b - sin_half_ * sin_b;  // cos(half + b)
+          const bool wide = sin_half_ * cos_b + cos_half_ * sin_b < 0.0;  // half + b > pi
+          if (!wide && v.dot(n) < dist * cos_sum) continue;
+        }
+        ++out.cone_tests;
+        // Exact rays in the stimulus frame.
+        const Vec3 o_S = l->R_SP * (p - l->c_P);
+        double t_min = std::numeric_limits<double>::infinity();
+        for (int r = 0; r < rays_; ++r) {
+          const Vec3 d_S = l->R_SP * dirs_P_[ui * static_cast<size_t>(rays_) + static_cast<size_t>(r)];
+          ++out.ray_tests;
+          if (const auto t = ray_entry(l->s->shape, o_S, d_S, range)) t_min = std::min(t_min, *t);
+        }
+        if (t_min < best) {
+          best = t_min;
+          best_k = l->index;
+        }
+        if (!options_.states) continue;
+        // The stimulus point d refers to, in P.
+        Vec3 q_P = l->c_P;
+        if (options_.point == StimulusPoint::kNearest) {
+          q_P = l->c_P + l->R_SP.transpose() * closest_point(l->s->shape, o_S);
+        }
+        const Mat3& R_PT = R_PT_[ui];
+        const Vec3 p_TS = R_PT.transpose() * (q_P - p);
+        if (!std::isfinite(t_min) && !options_.rf.contains(p_TS)) continue;
+        TaxelStimulusState st;
+        st.taxel = ids_[ui];
+        st.stimulus = l->index;
+        st.p_TS = p_TS;
+        // Velocities in W: of the stimulus point, and of the taxel point (rigid with P).
+        Vec3 v_W = l->s->v_WS + l->s->w_WS.cross(R_WP * (q_P - l->c_P));
+        if (options_.relative_velocity) v_W -= v_WP + w_WP.cross(R_WP * p);
+        st.v_TS_T = R_PT.transpose() * (R_WP.transpose() * v_W);
+        st.D = pps_distance(st.p_TS);
+        st.TTC = time_to_contact(st.p_TS, st.v_TS_T);
+        st.ray_distance = t_min;
+        out.states.push_back(st);
+      }
+      if (best_k >= 0) out.hits.push_back({ids_[ui], best_k, best});
+    }
+  }
+}
+
+}  // namespace periskin::skin
