@@ -8,6 +8,20 @@
 #include "engine/skin/taxel_frame.h"
 
 namespace periskin::skin {
+namespace {
+
+// Does the ball (centre at v from the apex, radius R) meet the cone (apex 0, unit axis a,
+// half-angle with cos c, sin s <= pi/2... or wider)? Ignores the cone's length (the caller
+// checks it). accept when angle(v, a) <= half + asin(R / |v|), without trigonometry.
+inline bool ball_meets_cone(const Vec3& v, double dist, double R, const Vec3& a, double c, double s) {
+  if (dist <= R) return true;
+  const double sin_b = R / dist;
+  const double cos_b = std::sqrt(1.0 - sin_b * sin_b);
+  if (s * cos_b + c * sin_b < 0.0) return true;  // half + b > pi: everything
+  return v.dot(a) >= dist * (c * cos_b - s * sin_b);
+}
+
+}  // namespace
 
 ProximitySensor::ProximitySensor(const SkinLayout& layout, ProximityOptions options)
     : options_(std::move(options)) {
@@ -15,6 +29,11 @@ ProximitySensor::ProximitySensor(const SkinLayout& layout, ProximityOptions opti
   rays_ = static_cast<int>(dirs_T.size());
   cos_half_ = std::cos(options_.rf.half_angle);
   sin_half_ = std::sin(options_.rf.half_angle);
+  double ray_angle = 0.0;
+  for (const auto& d : dirs_T) ray_angle = std::max(ray_angle, std::acos(std::clamp(d.z(), -1.0, 1.0)));
+  cos_rays_ = std::cos(ray_angle);
+  sin_rays_ = std::sin(ray_angle);
+  const double field_angle = options_.states ? options_.rf.half_angle : ray_angle;
   for (const auto& t : layout.taxels()) {
     if (t.thermal) continue;
     ids_.push_back(t.id);
@@ -34,6 +53,18 @@ ProximitySensor::ProximitySensor(const SkinLayout& layout, ProximityOptions opti
     for (int i = c.begin; i < c.end; ++i) c.c += p_P_[static_cast<size_t>(i)];
     c.c /= (c.end - c.begin);
     for (int i = c.begin; i < c.end; ++i) c.r = std::max(c.r, (p_P_[static_cast<size_t>(i)] - c.c).norm());
+    Vec3 mean = Vec3::Zero();
+    for (int i = c.begin; i < c.end; ++i) mean += n_P_[static_cast<size_t>(i)];
+    double open = M_PI;  // normals spread over more than a hemisphere: no cone cull
+    if (mean.norm() > 1e-6) {
+      c.axis = mean.normalized();
+      double spread = 0.0;
+      for (int i = c.begin; i < c.end; ++i)
+        spread = std::max(spread, std::acos(std::clamp(c.axis.dot(n_P_[static_cast<size_t>(i)]), -1.0, 1.0)));
+      open = std::min(M_PI, field_angle + spread);
+    }
+    c.cos_open = std::cos(open);
+    c.sin_open = std::sin(open);
     clusters_.push_back(c);
   }
   if (n > 0) {
@@ -68,7 +99,14 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
   for (const Cluster& cl : clusters_) {
     near_.clear();
     for (const Local& l : local_) {
-      if ((l.c_P - cl.c).squaredNorm() <= (cl.r + l.reach) * (cl.r + l.reach)) near_.push_back(&l);
+      // Any field of the cluster lies in the cone (apex c, axis, open) dilated by r.
+      const Vec3 v = l.c_P - cl.c;
+      const double dist2 = v.squaredNorm();
+      const double reach = cl.r + l.reach;
+      if (dist2 > reach * reach) continue;
+      if (!ball_meets_cone(v, std::sqrt(dist2), l.s->bounding_radius + cl.r, cl.axis, cl.cos_open, cl.sin_open))
+        continue;
+      near_.push_back(&l);
     }
     if (near_.empty()) continue;
     for (int i = cl.begin; i < cl.end; ++i) {
@@ -85,21 +123,24 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
         if (dist2 > l->reach * l->reach) continue;
         const double R = l->s->bounding_radius;
         const double dist = std::sqrt(dist2);
-        if (dist > R) {
-          const double sin_b = R / dist;
-          const double cos_b = std::sqrt(1.0 - sin_b * sin_b);
-          const double cos_sum = cos_half_ * cos_b - sin_half_ * sin_b;  // cos(half + b)
-          const bool wide = sin_half_ * cos_b + cos_half_ * sin_b < 0.0;  // half + b > pi
-          if (!wide && v.dot(n) < dist * cos_sum) continue;
-        }
+        const bool in_rays = ball_meets_cone(v, dist, R, n, cos_rays_, sin_rays_);
+        if (!in_rays && (!options_.states || !ball_meets_cone(v, dist, R, n, cos_half_, sin_half_))) continue;
         ++out.cone_tests;
-        // Exact rays in the stimulus frame.
-        const Vec3 o_S = l->R_SP * (p - l->c_P);
+        const Vec3 o_P = p - l->c_P;  // the taxel seen from the stimulus origin, in P
         double t_min = std::numeric_limits<double>::infinity();
-        for (int r = 0; r < rays_; ++r) {
-          const Vec3 d_S = l->R_SP * dirs_P_[ui * static_cast<size_t>(rays_) + static_cast<size_t>(r)];
-          ++out.ray_tests;
-          if (const auto t = ray_entry(l->s->shape, o_S, d_S, range)) t_min = std::min(t_min, *t);
+        if (in_rays) {
+          // Exact rays in the stimulus frame.
+          const Vec3 o_S = l->R_SP * o_P;
+          const double c = o_P.squaredNorm() - R * R;
+          for (int r = 0; r < rays_; ++r) {
+            const Vec3& d_P = dirs_P_[ui * static_cast<size_t>(rays_) + static_cast<size_t>(r)];
+            // The ray against the bounding sphere first (outside it and missing it: no hit).
+            const double b = o_P.dot(d_P);
+            if (c > 0.0 && (b > 0.0 || b * b < c)) continue;
+            const Vec3 d_S = l->R_SP * d_P;
+            ++out.ray_tests;
+            if (const auto t = ray_entry(l->s->shape, o_S, d_S, range)) t_min = std::min(t_min, *t);
+          }
         }
         if (t_min < best) {
           best = t_min;
@@ -109,15 +150,20 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
         // The stimulus point d refers to, in P.
         Vec3 q_P = l->c_P;
         if (options_.point == StimulusPoint::kNearest) {
-          q_P = l->c_P + l->R_SP.transpose() * closest_point(l->s->shape, o_S);
+          q_P = l->c_P + l->R_SP.transpose() * closest_point(l->s->shape, l->R_SP * o_P);
+        }
+        const Vec3 d_P = q_P - p;
+        if (!std::isfinite(t_min)) {
+          // Inside the cone: z > 0, |d| <= range, angle(d, n) <= half_angle (< 90 deg).
+          const double z = d_P.dot(n);
+          const double d2 = d_P.squaredNorm();
+          if (!(z > 0.0 && d2 <= range * range && (cos_half_ <= 0.0 || z * z >= d2 * cos_half_ * cos_half_))) continue;
         }
         const Mat3& R_PT = R_PT_[ui];
-        const Vec3 p_TS = R_PT.transpose() * (q_P - p);
-        if (!std::isfinite(t_min) && !options_.rf.contains(p_TS)) continue;
         TaxelStimulusState st;
         st.taxel = ids_[ui];
         st.stimulus = l->index;
-        st.p_TS = p_TS;
+        st.p_TS = R_PT.transpose() * d_P;
         // Velocities in W: of the stimulus point, and of the taxel point (rigid with P).
         Vec3 v_W = l->s->v_WS + l->s->w_WS.cross(R_WP * (q_P - l->c_P));
         if (options_.relative_velocity) v_W -= v_WP + w_WP.cross(R_WP * p);

@@ -15,8 +15,10 @@
 //   cluster_size (taxels per culling cluster).
 // A stimulus is inside a taxel's field when its point lies in the cone (ReceptiveField::
 //   contains) or any of the taxel's rays hits it.
-// Culling: part bounding sphere, then clusters of consecutive taxels (bounding spheres),
-//   then per taxel the cone against the stimulus bounding sphere; only then exact rays.
+// Culling (all conservative): part bounding sphere; clusters of consecutive taxels (their
+//   bounding sphere and the cone of their fields: half-angle plus the spread of their
+//   normals); per taxel the field's cone against the stimulus bounding sphere (for states),
+//   and the narrower cone of its rays (for rays); only then exact ray tests.
 // Output (ProximityResult, ascending taxel id):
 //   hits:   per taxel that any ray hits: taxel id, stimulus index (into the stimuli given),
 //           distance along the ray from the taxel to the entry point (m, in [0, range]).
@@ -91,6 +93,9 @@ class ProximitySensor {
   struct Cluster {
     Vec3 c = Vec3::Zero();
     double r = 0.0;
+    Vec3 axis = Vec3::UnitZ();  ///< mean normal
+    double cos_open = -1.0;     ///< cos, sin of half_angle + the normals' spread about axis
+    double sin_open = 0.0;
     int begin = 0;
     int end = 0;
   };
@@ -112,6 +117,8 @@ class ProximitySensor {
   int rays_ = 1;
   double cos_half_ = 1.0;
   double sin_half_ = 0.0;
+  double cos_rays_ = 1.0;  ///< of the widest ray's angle from the normal
+  double sin_rays_ = 0.0;
   std::vector<Cluster> clusters_;
   Vec3 center_P_ = Vec3::Zero();
   double radius_ = 0.0;

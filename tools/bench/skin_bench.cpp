@@ -1,0 +1,346 @@
+// periskin bench skin: cost of one skin update for a generated whole-arm skin (taxels on
+// four link cylinders standing in for the iCub's upper arms and forearms, until robots
+// load), with 5 stimulus objects near the arms, against the naive way in the same run:
+// one whole-world Bullet rayTest (PhysicsWorld::ray_cast) per taxel ray, in a world holding
+// the same stimuli plus the link colliders (4 arm cylinders and a torso box).
+//
+// Figures (medians over repeats): us per update (all parts: gather stimuli, cull, exact
+// rays, stimulus states), the baseline's us per update, their ratio; for 1 ray per taxel
+// and for 10-ray cones, at iCub's pitch (6.5 mm, ~5000 taxels) and at a coarser pitch
+// (~2000 taxels, about robots/icub's upper-body skin); and the agreement of the two
+// methods' distances where the baseline's first hit is a stimulus.
+#ifndef BT_USE_DOUBLE_PRECISION
+#define BT_USE_DOUBLE_PRECISION
+#endif
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/skin/proximity_sensor.h"
+#include "engine/skin/taxel_frame.h"
+#include "engine/world/physics_world.h"
+#include "tools/bench/bench_registry.h"
+
+namespace periskin::bench {
+namespace {
+
+struct Link {
+  std::string name;
+  double radius;
+  double length;
+  Pose X_WL;  // cylinder axis = z of L
+};
+
+// Taxels on a cylinder's side at about `pitch`, in 4 x 4 tiles so that consecutive taxels
+// are neighbours (as in iCub's triangle modules), normals outward.
+skin::SkinLayout cylinder_skin(const Link& l, double pitch) {
+  const int nz = std::max(1, static_cast<int>(l.length / pitch));
+  const int na = std::max(4, static_cast<int>(2 * M_PI * l.radius / pitch));
+  std::vector<skin::Taxel> taxels;
+  for (int tz = 0; tz < nz; tz += 4) {
+    for (int ta = 0; ta < na; ta += 4) {
+      for (int z = tz; z < std::min(nz, tz + 4); ++z) {
+        for (int a = ta; a < std::min(na, ta + 4); ++a) {
+          const double phi = 2 * M_PI * (a + 0.5 * (z % 2)) / na;
+          skin::Taxel t;
+          t.id = static_cast<int>(taxels.size());
+          t.n_P = Vec3(std::cos(phi), std::sin(phi), 0);
+          t.p_PT = l.radius * t.n_P + Vec3(0, 0, -0.5 * l.length + (z + 0.5) * l.length / nz);
+          taxels.push_back(t);
+        }
+      }
+    }
+  }
+  const int n = static_cast<int>(taxels.size());
+  return skin::SkinLayout(l.name, l.name, n, std::move(taxels));
+}
+
+std::vector<Link> arm_links() {
+  const Mat3 forward = rotation_from_rpy(Vec3(0, M_PI / 2, 0));  // axis along +x
+  return {{"l_upper_arm", 0.04, 0.25, make_pose(Vec3(0, 0.19, 1.0))},
+          {"l_forearm", 0.035, 0.22, make_pose(Vec3(0.13, 0.19, 0.83), forward)},
+          {"r_upper_arm", 0.04, 0.25, make_pose(Vec3(0, -0.19, 1.0))},
+          {"r_forearm", 0.035, 0.22, make_pose(Vec3(0.13, -0.19, 0.83), forward)}};
+}
+
+world::ObjectSpec object(const std::string& name, world::ShapeType type, const Pose& X_WB, bool stimulus) {
+  world::ObjectSpec o;
+  o.name = name;
+  o.shape.type = type;
+  o.X_WB = X_WB;
+  o.motion = world::Motion::kStatic;
+  o.stimulus = stimulus;
+  return o;
+}
+
+// The world of one benchmark: link colliders are convex hulls (as robot links from meshes
+// are: a 48-sided prism per arm link, a box hull for the torso), registered through the
+// engine's extension point like robot links; or primitives (btCylinderShape, btBoxShape).
+struct Scene {
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  std::unique_ptr<world::PhysicsWorld> world;
+  std::vector<Link> links;
+  std::vector<world::BodyId> link_ids;
+  std::vector<skin::SkinLayout> layouts;
+  ~Scene() {
+    for (auto& o : objects) world->bullet_world().removeCollisionObject(o.get());
+    world.reset();
+  }
+};
+
+void add_hull_link(Scene& s, const std::string& name, const std::vector<Vec3>& points, const Pose& X_WL) {
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (const auto& p : points) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+  hull->recalcLocalAabb();
+  hull->setMargin(0.0005);
+  auto obj = std::make_unique<btCollisionObject>();
+  obj->setCollisionShape(hull.get());
+  btTransform T;
+  T.setOrigin(btVector3(X_WL.translation().x(), X_WL.translation().y(), X_WL.translation().z()));
+  const Quat q(X_WL.linear());
+  T.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+  obj->setWorldTransform(T);
+  obj->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  s.world->bullet_world().addCollisionObject(obj.get());
+  world::BodyInfo info;
+  info.name = name;
+  info.kind = world::BodyKind::kRobotLink;
+  info.motion = world::Motion::kStatic;
+  info.robot = "bench";
+  info.link = name;
+  s.link_ids.push_back(s.world->register_body(obj.get(), info));
+  s.shapes.push_back(std::move(hull));
+  s.objects.push_back(std::move(obj));
+}
+
+std::unique_ptr<Scene> make_scene(double pitch, bool hull_links) {
+  auto sp = std::make_unique<Scene>();
+  Scene& s = *sp;
+  s.world = std::make_unique<world::PhysicsWorld>(world::PhysicsSpec{});
+  s.links = arm_links();
+  for (const auto& l : s.links) {
+    if (hull_links) {
+      std::vector<Vec3> pts;
+      for (int k = 0; k < 48; ++k) {
+        const double a = 2 * M_PI * k / 48;
+        for (double z : {-0.5 * l.length, 0.5 * l.length}) pts.emplace_back(l.radius * std::cos(a), l.radius * std::sin(a), z);
+      }
+      add_hull_link(s, l.name, pts, l.X_WL);
+    } else {
+      auto o = object(l.name, world::ShapeType::kCylinder, l.X_WL, false);
+      o.shape.radius = l.radius;
+      o.shape.length = l.length;
+      s.link_ids.push_back(s.world->add_object(o));
+    }
+    s.layouts.push_back(cylinder_skin(l, pitch));
+  }
+  const Vec3 torso_size(0.12, 0.25, 0.35);
+  const Pose X_W_torso = make_pose(Vec3(-0.02, 0, 1.0));
+  if (hull_links) {
+    std::vector<Vec3> pts;
+    for (int k = 0; k < 8; ++k)
+      pts.push_back(0.5 * Vec3((k & 1 ? 1 : -1) * torso_size.x(), (k & 2 ? 1 : -1) * torso_size.y(), (k & 4 ? 1 : -1) * torso_size.z()));
+    add_hull_link(s, "torso", pts, X_W_torso);
+  } else {
+    auto torso = object("torso", world::ShapeType::kBox, X_W_torso, false);
+    torso.shape.size = torso_size;
+    s.link_ids.push_back(s.world->add_object(torso));
+  }
+  // Five stimuli 5-12 cm from the arms.
+  auto a = object("ball", world::ShapeType::kSphere, make_pose(Vec3(0.15, 0.19, 0.83 + 0.035 + 0.08 + 0.03)), true);
+  a.shape.radius = 0.03;
+  auto b = object("cube", world::ShapeType::kBox, make_pose(Vec3(0, 0.19 + 0.04 + 0.1, 1.0), rotation_from_rpy(Vec3(0.3, 0.2, 0.1))), true);
+  b.shape.size = Vec3(0.05, 0.05, 0.05);
+  auto c = object("can", world::ShapeType::kCylinder, make_pose(Vec3(0.1, -0.19, 0.83 - 0.035 - 0.06 - 0.05)), true);
+  c.shape.radius = 0.02;
+  c.shape.length = 0.1;
+  auto d = object("finger", world::ShapeType::kCapsule, make_pose(Vec3(0.04 + 0.09, -0.19, 1.05), rotation_from_rpy(Vec3(0.5, 0, 0))), true);
+  d.shape.radius = 0.01;
+  d.shape.length = 0.05;
+  auto e = object("big_ball", world::ShapeType::kSphere, make_pose(Vec3(0.3, 0, 0.9)), true);
+  e.shape.radius = 0.05;
+  for (const auto& o : {a, b, c, d, e}) s.world->add_object(o);
+  return sp;
+}
+
+// Independent ground truth for disagreements: sphere tracing of signed distance functions.
+double sdf(const world::ShapeSpec& s, const Vec3& p) {
+  switch (s.type) {
+    case world::ShapeType::kSphere:
+      return p.norm() - s.radius;
+    case world::ShapeType::kBox: {
+      const Vec3 q = p.cwiseAbs() - 0.5 * s.size;
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    }
+    case world::ShapeType::kCylinder: {
+      const Eigen::Vector2d d(std::hypot(p.x(), p.y()) - s.radius, std::abs(p.z()) - 0.5 * s.length);
+      return std::min(std::max(d.x(), d.y()), 0.0) + d.cwiseMax(0.0).norm();
+    }
+    case world::ShapeType::kCapsule: {
+      const Vec3 c(0, 0, std::clamp(p.z(), -0.5 * s.length, 0.5 * s.length));
+      return (p - c).norm() - s.radius;
+    }
+  }
+  return 1e9;
+}
+
+double march(const std::vector<skin::Stimulus>& stimuli, const Vec3& o_W, const Vec3& d_W, double t_max) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& st : stimuli) {
+    const Pose X_SW = st.X_WS.inverse();
+    const Vec3 o = X_SW * o_W, d = X_SW.linear() * d_W;
+    double t = 0.0;
+    for (int i = 0; i < 100000 && t <= t_max; ++i) {
+      const double f = sdf(st.shape, o + t * d);
+      if (f < 1e-9) {
+        best = std::min(best, t);
+        break;
+      }
+      t += f;
+    }
+  }
+  return best;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int baseline_repeats) {
+  skin::ProximityOptions o;
+  o.rf.rays = rays;
+  o.states = states;
+  std::vector<skin::ProximitySensor> sensors;
+  int taxels = 0;
+  for (const auto& l : s.layouts) {
+    sensors.emplace_back(l, o);
+    taxels += sensors.back().num_taxels();
+  }
+  const auto& w = *s.world;
+  std::vector<skin::Stimulus> stimuli;
+  std::vector<skin::ProximityResult> results(sensors.size());
+  // Ours: one skin update = gather stimuli + every part's sensing.
+  auto update = [&] {
+    skin::collect_stimuli(w, s.link_ids, stimuli);
+    for (size_t p = 0; p < sensors.size(); ++p) {
+      sensors[p].sense(s.links[p].X_WL, Vec3::Zero(), Vec3::Zero(), stimuli, results[p]);
+    }
+  };
+  update();  // warm
+  std::vector<double> ours;
+  for (int r = 0; r < repeats; ++r) ours.push_back(time_repeated(1, update).median_s);
+  size_t hits = 0, states_n = 0;
+  int64_t cone_tests = 0, ray_tests = 0;
+  for (const auto& res : results) {
+    hits += res.hits.size();
+    states_n += res.states.size();
+    cone_tests += res.cone_tests;
+    ray_tests += res.ray_tests;
+  }
+  // Baseline: a whole-world rayTest per taxel ray, ignoring the taxel's own link.
+  const auto dirs_T = o.rf.ray_directions();
+  std::vector<std::vector<double>> nearest(s.layouts.size());
+  std::vector<std::vector<int>> nearest_body(s.layouts.size());
+  auto baseline = [&] {
+    for (size_t p = 0; p < s.layouts.size(); ++p) {
+      nearest[p].assign(s.layouts[p].taxels().size(), std::numeric_limits<double>::infinity());
+      nearest_body[p].assign(s.layouts[p].taxels().size(), -1);
+      for (size_t i = 0; i < s.layouts[p].taxels().size(); ++i) {
+        const auto& t = s.layouts[p].taxels()[i];
+        const Pose X_WT = s.links[p].X_WL * skin::taxel_pose(t.p_PT, t.n_P);
+        for (const auto& d : dirs_T) {
+          const Vec3 from = X_WT.translation();
+          const auto h = w.ray_cast(from, from + o.rf.range * (X_WT.linear() * d), s.link_ids[p]);
+          if (h.hit && h.distance < nearest[p][i]) {
+            nearest[p][i] = h.distance;
+            nearest_body[p][i] = h.body;
+          }
+        }
+      }
+    }
+  };
+  std::vector<double> base;
+  for (int r = 0; r < baseline_repeats; ++r) base.push_back(time_repeated(1, baseline).median_s);
+  // Agreement where the baseline's first hit is a stimulus.
+  double max_diff = 0.0, ours_vs_march = 0.0, bullet_vs_march = 0.0;
+  int compared = 0, missing = 0, marched = 0;
+  nlohmann::json per_object = nlohmann::json::object();
+  for (size_t p = 0; p < s.layouts.size(); ++p) {
+    for (size_t i = 0; i < nearest[p].size(); ++i) {
+      const int body = nearest_body[p][i];
+      if (body < 0 || !w.info(body).stimulus) continue;
+      const int id = s.layouts[p].taxels()[i].id;
+      auto it = std::find_if(results[p].hits.begin(), results[p].hits.end(),
+                             [&](const skin::TaxelHit& h) { return h.taxel == id; });
+      const double diff = it == results[p].hits.end() ? std::numeric_limits<double>::infinity()
+                                                      : std::abs(it->distance - nearest[p][i]);
+      if (diff > 1e-4) {
+        // Disagreement: ray-march the taxel's rays against the stimuli.
+        const auto& t = s.layouts[p].taxels()[i];
+        const Pose X_WT = s.links[p].X_WL * skin::taxel_pose(t.p_PT, t.n_P);
+        double truth = std::numeric_limits<double>::infinity();
+        for (const auto& d : dirs_T) truth = std::min(truth, march(stimuli, X_WT.translation(), X_WT.linear() * d, o.rf.range));
+        const double ours_d = it == results[p].hits.end() ? std::numeric_limits<double>::infinity() : it->distance;
+        ours_vs_march = std::max(ours_vs_march, std::isfinite(truth) == std::isfinite(ours_d) ? (std::isfinite(truth) ? std::abs(ours_d - truth) : 0.0) : 1.0);
+        bullet_vs_march = std::max(bullet_vs_march, std::isfinite(truth) ? std::abs(nearest[p][i] - truth) : 1.0);
+        ++marched;
+      }
+      if (it == results[p].hits.end()) {
+        ++missing;
+        continue;
+      }
+      max_diff = std::max(max_diff, diff);
+      const auto& name = w.info(body).name;
+      per_object[name] = std::max(per_object.value(name, 0.0), diff);
+      ++compared;
+    }
+  }
+  const double us = median(ours) * 1e6;
+  const double base_us = median(base) * 1e6;
+  return {{"taxels", taxels},
+          {"parts", sensors.size()},
+          {"stimuli", stimuli.size()},
+          {"rays_per_taxel", rays},
+          {"stimulus_states", states},
+          {"median_us_per_update", us},
+          {"min_us_per_update", *std::min_element(ours.begin(), ours.end()) * 1e6},
+          {"baseline_bullet_raytest_us_per_update", base_us},
+          {"ratio_baseline_to_ours", base_us / us},
+          {"taxels_hit", hits},
+          {"stimulus_states_found", states_n},
+          {"taxel_stimulus_pairs_past_culling", cone_tests},
+          {"exact_ray_tests", ray_tests},
+          {"baseline_agreement", {{"compared_taxels", compared}, {"missed_by_ours", missing}, {"max_abs_diff_m", max_diff}, {"max_abs_diff_m_by_object", per_object},
+                                  {"disagreements_ray_marched", marched},
+                                  {"ours_vs_ray_marching_max_abs_diff_m", ours_vs_march},
+                                  {"bullet_vs_ray_marching_max_abs_diff_m", bullet_vs_march}}},
+          {"repeats", repeats},
+          {"baseline_repeats", baseline_repeats}};
+}
+
+nlohmann::json skin_bench(const BenchOptions& opt) {
+  const int repeats = std::max(21, static_cast<int>(301 * opt.scale));
+  const int base_repeats = std::max(3, static_cast<int>(7 * opt.scale));
+  nlohmann::json j;
+  const auto fine = make_scene(0.0065, true);
+  j["pitch_6.5mm_1ray"] = run_case(*fine, 1, true, repeats, base_repeats);
+  j["pitch_6.5mm_1ray_no_states"] = run_case(*fine, 1, false, repeats, base_repeats);
+  j["pitch_6.5mm_10rays"] = run_case(*fine, 10, true, repeats, std::max(1, base_repeats / 2));
+  const auto coarse = make_scene(0.0105, true);
+  j["pitch_10.5mm_1ray"] = run_case(*coarse, 1, true, repeats, base_repeats);
+  // The same with primitive link colliders: Bullet's cheapest case, for reference.
+  const auto fine_primitive = make_scene(0.0065, false);
+  j["pitch_6.5mm_1ray_primitive_links"] = run_case(*fine_primitive, 1, true, repeats, base_repeats);
+  j["link_colliders"] = "convex hulls (48-sided prisms, box hull) unless *_primitive_links";
+  j["goal"] = "under 150 us per update and more than 100x faster than the baseline (1 ray, 4000+ taxels)";
+  return j;
+}
+
+PERISKIN_BENCH("skin", "skin update (4 arm parts, ~5000 taxels, 5 stimuli) vs a Bullet rayTest per ray", skin_bench);
+
+}  // namespace
+}  // namespace periskin::bench
