@@ -43,7 +43,7 @@ Stimulus stimulus(const world::ShapeSpec& shape, const Pose& X_WS, const Vec3& v
 
 // A kinematic sphere in a physics world moving at constant velocity toward a flat taxel on
 // a static slab: reported distance, D and TTC at every step of the approach.
-TEST(ProximitySensor, SphereApproachingAlongTheNormalInPhysics) {
+TEST(skin_proximity, SphereApproachingAlongTheNormalInPhysics) {
   world::PhysicsSpec spec;
   world::PhysicsWorld w(spec);
   world::ObjectSpec ball;
@@ -81,7 +81,7 @@ TEST(ProximitySensor, SphereApproachingAlongTheNormalInPhysics) {
   EXPECT_GT(seen, 800);
 }
 
-TEST(ProximitySensor, OutsideTheConeOrBehindTheSkinIsNotSeen) {
+TEST(skin_proximity, OutsideTheConeOrBehindTheSkinIsNotSeen) {
   const auto layout = one_taxel();
   ProximitySensor sensor(layout, {});  // 50 deg half-angle, 0.2 m
   ProximityResult out;
@@ -122,7 +122,7 @@ TEST(ProximitySensor, OutsideTheConeOrBehindTheSkinIsNotSeen) {
 
 // Oblique straight-line motion, a tilted taxel on a moved part: p_TS, v_TS_T, D and TTC
 // against values computed independently (projection of v on d, eq. 2's first form).
-TEST(ProximitySensor, DAndTtcForObliqueMotionMatchTheAnalyticValues) {
+TEST(skin_proximity, DAndTtcForObliqueMotionMatchTheAnalyticValues) {
   const Vec3 n = Vec3(0.3, -0.2, 1.0).normalized();
   const auto layout = one_taxel(Vec3(0.01, 0.02, 0.0), n);
   ProximitySensor sensor(layout, {});
@@ -151,7 +151,7 @@ TEST(ProximitySensor, DAndTtcForObliqueMotionMatchTheAnalyticValues) {
   EXPECT_GT(checked, 20);
 }
 
-TEST(ProximitySensor, MovingSkinGivesRelativeVelocityAndNearestPoint) {
+TEST(skin_proximity, MovingSkinGivesRelativeVelocityAndNearestPoint) {
   const auto layout = one_taxel();
   ProximityOptions o;
   o.point = StimulusPoint::kNearest;
@@ -247,19 +247,19 @@ void oblique_cases(world::ShapeType type, int* hits_out) {
   *hits_out = hits;
 }
 
-TEST(ProximitySensor, BoxApproachingObliquelyMatchesRayMarching) {
+TEST(skin_proximity, BoxApproachingObliquelyMatchesRayMarching) {
   int hits = 0;
   oblique_cases(world::ShapeType::kBox, &hits);
   EXPECT_GT(hits, 200);
 }
 
-TEST(ProximitySensor, CylinderApproachingObliquelyMatchesRayMarching) {
+TEST(skin_proximity, CylinderApproachingObliquelyMatchesRayMarching) {
   int hits = 0;
   oblique_cases(world::ShapeType::kCylinder, &hits);
   EXPECT_GT(hits, 200);
 }
 
-TEST(ProximitySensor, CapsuleAndSphereMatchRayMarching) {
+TEST(skin_proximity, CapsuleAndSphereMatchRayMarching) {
   int hits = 0;
   oblique_cases(world::ShapeType::kCapsule, &hits);
   EXPECT_GT(hits, 200);
@@ -267,7 +267,7 @@ TEST(ProximitySensor, CapsuleAndSphereMatchRayMarching) {
   EXPECT_GT(hits, 200);
 }
 
-TEST(ShapeQueries, ClosestPointAndInside) {
+TEST(skin_shape_queries, ClosestPointAndInside) {
   world::ShapeSpec box;
   box.type = world::ShapeType::kBox;
   box.size = Vec3(0.2, 0.4, 0.6);

@@ -32,7 +32,7 @@ const char* kGood =
     "0 0 0 0 0 0\n"
     "0.02 0 0 0 0 1\n";
 
-TEST(SkinLayout, ParsesHeaderTaxelsAndRepresentatives) {
+TEST(skin_layout, ParsesHeaderTaxelsAndRepresentatives) {
   const auto l = parse_skin_layout(kGood, "good.txt");
   EXPECT_EQ(l.name(), "test_part");
   EXPECT_EQ(l.frame_name(), "slab");
@@ -46,7 +46,7 @@ TEST(SkinLayout, ParsesHeaderTaxelsAndRepresentatives) {
   EXPECT_EQ(l.representatives().at(1), (std::vector<int>{0, 1}));
 }
 
-TEST(SkinLayout, OfficialFilesLoadWithTheirCounts) {
+TEST(skin_layout, OfficialFilesLoadWithTheirCounts) {
   PERISKIN_REQUIRE_SHARED();
   struct Case {
     const char* file;
@@ -81,7 +81,7 @@ TEST(SkinLayout, OfficialFilesLoadWithTheirCounts) {
   }
 }
 
-TEST(SkinLayout, ForearmRepresentativeIsTheCentreTaxel) {
+TEST(skin_layout, ForearmRepresentativeIsTheCentreTaxel) {
   PERISKIN_REQUIRE_SHARED();
   const auto l = load_skin_layout(positions() / "left_forearm_V2.txt");
   for (const auto& [rep, members] : l.representatives()) {
@@ -91,7 +91,7 @@ TEST(SkinLayout, ForearmRepresentativeIsTheCentreTaxel) {
   }
 }
 
-TEST(SkinLayout, V1MeshNormalsNeedNormalizing) {
+TEST(skin_layout, V1MeshNormalsNeedNormalizing) {
   PERISKIN_REQUIRE_SHARED();
   EXPECT_THROW(load_skin_layout(positions() / "left_arm_mesh.txt"), core::InputError);
   LayoutOptions o;
@@ -99,7 +99,7 @@ TEST(SkinLayout, V1MeshNormalsNeedNormalizing) {
   EXPECT_GT(load_skin_layout(positions() / "left_arm_mesh.txt", o).normals_rescaled(), 0);
 }
 
-TEST(SkinLayout, BadFilesGiveLocatedMessages) {
+TEST(skin_layout, BadFilesGiveLocatedMessages) {
   const std::string head = "name p\n[calibration]\n";
   // wrong column count
   EXPECT_EQ(error_of(head + "0 0 0 0 0 1\n0 0 0 0 1\n"),
@@ -136,7 +136,7 @@ TEST(SkinLayout, BadFilesGiveLocatedMessages) {
             "bad.txt:2: skin layout: expected ')' closing taxel2Repr, got end of file");
 }
 
-TEST(SkinLayout, MissingFileIsInputError) {
+TEST(skin_layout, MissingFileIsInputError) {
   EXPECT_THROW(load_skin_layout("/nonexistent/skin.txt"), core::InputError);
 }
 

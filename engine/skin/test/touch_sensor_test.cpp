@@ -20,7 +20,7 @@ SkinLayout grid() {
   return SkinLayout("grid", "", 100, t);
 }
 
-TEST(TouchSensor, PressureUnderTheContactOnlyAndOneEventAtItsCentre) {
+TEST(skin_touch, PressureUnderTheContactOnlyAndOneEventAtItsCentre) {
   const auto layout = grid();
   TouchSensor touch(layout, {});
   const Pose X_WP = make_pose(Vec3(1, 2, 3), rotation_from_rpy(Vec3(0.2, 0.1, -0.4)));
@@ -48,7 +48,7 @@ TEST(TouchSensor, PressureUnderTheContactOnlyAndOneEventAtItsCentre) {
   EXPECT_EQ(e.other_bodies, std::vector<int>{5});
 }
 
-TEST(TouchSensor, TwoDistantContactsGiveTwoEvents) {
+TEST(skin_touch, TwoDistantContactsGiveTwoEvents) {
   const auto layout = grid();
   TouchSensor touch(layout, {});
   TouchResult out;
@@ -59,7 +59,7 @@ TEST(TouchSensor, TwoDistantContactsGiveTwoEvents) {
   EXPECT_NEAR(out.events[1].force, 2.0, 1e-12);
 }
 
-TEST(TouchSensor, DeadTaxelsAndSaturation) {
+TEST(skin_touch, DeadTaxelsAndSaturation) {
   const auto layout = grid();
   TouchOptions o;
   o.dead = {44};
@@ -70,7 +70,7 @@ TEST(TouchSensor, DeadTaxelsAndSaturation) {
   EXPECT_EQ(out.pressure[45], 255.0);
 }
 
-TEST(TouchSensor, NoiseIsSeededAndClamped) {
+TEST(skin_touch, NoiseIsSeededAndClamped) {
   const auto layout = grid();
   TouchOptions o;
   o.noise_sd = 2.0;

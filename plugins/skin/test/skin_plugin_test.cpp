@@ -27,7 +27,7 @@ std::filesystem::path out_dir(const std::string& name) {
   return d;
 }
 
-TEST(SkinPlugin, SlabDemoShowsProximityThenContact) {
+TEST(skin_plugin, SlabDemoShowsProximityThenContact) {
   auto spec = world::load_world_file(test::source_dir() / "worlds/skin_slab_demo.yaml");
   runner::Simulation sim(spec, out_dir("demo"));
   auto prox = sim.bus().subscribe<msgs::SkinProximity>("skin/slab/proximity");
@@ -120,7 +120,7 @@ std::string error_of(const std::string& part_block, const std::string& extra = "
   return "(no error)";
 }
 
-TEST(SkinPlugin, BadPartBlocksAreLocated) {
+TEST(skin_plugin, BadPartBlocksAreLocated) {
   EXPECT_EQ(error_of("{layout: slab.txt, frame: slab}"), "(no error)");
   EXPECT_NE(error_of("{layout: slab.txt, frame: slob}").find("parts.slab.frame: expected a body or frame of the world (known: slab)"),
             std::string::npos);
@@ -130,7 +130,7 @@ TEST(SkinPlugin, BadPartBlocksAreLocated) {
   EXPECT_NE(error_of("{layout: slab.txt, frame: slab, rays: 0}").find("parts.slab.rays"), std::string::npos);
 }
 
-TEST(SkinPlugin, DefaultRateIs50Hz) {
+TEST(skin_plugin, DefaultRateIs50Hz) {
   const auto dir = out_dir("rate");
   std::ofstream(dir / "slab.txt") << "name s\n[calibration]\n0 0 0 0 0 1\n";
   std::ofstream(dir / "w.yaml") << "objects:\n  - name: slab\n    box: {size: [0.1, 0.1, 0.02]}\n    motion: static\n"
@@ -139,6 +139,100 @@ TEST(SkinPlugin, DefaultRateIs50Hz) {
   auto prox = sim.bus().subscribe<msgs::SkinProximity>("skin/slab/proximity");
   for (int k = 0; k < 1000; ++k) sim.step();
   EXPECT_EQ(prox.take().size(), 50u);
+}
+
+}  // namespace
+}  // namespace periskin
+
+namespace periskin {
+namespace {
+
+// A world with the demo slab layout and given skin params; objects block replaced when given.
+std::filesystem::path write_world(const std::string& name, const std::string& objects, const std::string& params) {
+  const auto dir = out_dir(name);
+  const auto file = dir / "w.yaml";
+  std::ofstream(file) << "duration: 1.0\nobjects:\n" + objects + "plugins:\n  - type: skin\n    params:\n" + params +
+                             "      parts:\n        slab: {layout: " +
+                             (test::source_dir() / "robots/taxel_slab/slab_skin.txt").string() +
+                             ", frame: slab, position: [0, 0, 0.01]}\n";
+  return file;
+}
+
+const char* kDropObjects =
+    "  - {name: slab, box: {size: [0.1, 0.1, 0.02]}, position: [0, 0, 0.5], motion: static}\n"
+    "  - {name: ball, sphere: {radius: 0.02}, position: [0.002, 0.001, 0.75], mass: 0.1, stimulus: true}\n";
+
+std::vector<std::string> proximity_dump(const std::filesystem::path& file, int* pressure_msgs = nullptr,
+                                        nlohmann::json* summary = nullptr) {
+  runner::Simulation sim(world::load_world_file(file), file.parent_path());
+  auto prox = sim.bus().subscribe<msgs::SkinProximity>("skin/slab/proximity");
+  auto pres = sim.bus().subscribe<msgs::SkinPressure>("skin/slab/pressure");
+  std::vector<std::string> out;
+  int n = 0;
+  for (int k = 0; k < 1000; ++k) {
+    sim.step();
+    for (const auto& e : prox.take()) out.push_back(nlohmann::json(*e).dump());
+    n += static_cast<int>(pres.take().size());
+  }
+  if (pressure_msgs) *pressure_msgs = n;
+  if (summary) *summary = sim.summary()["plugins"]["skin"];
+  return out;
+}
+
+TEST(skin_plugin, LatencyDelaysEveryOutputByWholeUpdates) {
+  const auto now = proximity_dump(write_world("lat0", kDropObjects, ""));
+  int pressure = 0;
+  const auto late = proximity_dump(write_world("lat40", kDropObjects, "      latency: 0.04\n"), &pressure);
+  ASSERT_EQ(now.size(), 50u);
+  ASSERT_EQ(late.size(), 48u);  // two 20 ms updates still in flight at the end
+  EXPECT_EQ(pressure, 48);
+  for (size_t i = 0; i < late.size(); ++i) EXPECT_EQ(late[i], now[i]) << i;
+}
+
+TEST(skin_plugin, DeadTaxelsReadZero) {
+  nlohmann::json summary;
+  const auto file = write_world("dead", kDropObjects, "      dead_fraction: 1.0\n");
+  runner::Simulation sim(world::load_world_file(file), file.parent_path());
+  auto pres = sim.bus().subscribe<msgs::SkinPressure>("skin/slab/pressure");
+  auto cont = sim.bus().subscribe<msgs::SkinContacts>("skin/slab/contacts");
+  for (int k = 0; k < 1000; ++k) sim.step();
+  for (const auto& e : pres.take()) {
+    for (double v : e->values) EXPECT_EQ(v, 0.0);
+  }
+  for (const auto& e : cont.take()) EXPECT_TRUE(e->contacts.empty());
+  EXPECT_EQ(sim.summary()["plugins"]["skin"]["parts"]["slab"]["dead_taxels"], 25);
+}
+
+// The skin moves (a kinematic slab rising at 0.1 m/s) toward a still ball: the relative
+// velocity approaches at 0.1 m/s; the stimulus's own velocity is 0.
+TEST(skin_plugin, MovingSkinSeesRelativeVelocity) {
+  const std::string objects =
+      "  - {name: slab, box: {size: [0.1, 0.1, 0.02]}, position: [0, 0, 0.5], motion: kinematic, velocity: [0, 0, 0.1]}\n"
+      "  - {name: ball, sphere: {radius: 0.02}, position: [0, 0, 0.65], motion: static, stimulus: true}\n";
+  for (const std::string mode : {"relative", "world"}) {
+    const auto file = write_world("moving_" + mode, objects, "      stimulus_velocity: " + mode + "\n");
+    runner::Simulation sim(world::load_world_file(file), file.parent_path());
+    auto stim = sim.bus().subscribe<msgs::SkinStimuli>("skin/slab/stimuli");
+    auto prox = sim.bus().subscribe<msgs::SkinProximity>("skin/slab/proximity");
+    int seen = 0;
+    for (int k = 0; k < 500; ++k) {
+      sim.step();
+      const auto s = stim.take_latest();
+      const auto p = prox.take_latest();
+      if (!s) continue;
+      const double gap = 0.65 - 0.02 - (0.51 + 0.1 * sim.world().time());  // ball bottom above the taxels
+      for (const auto& h : p->hits) {
+        if (h.taxel == 12) EXPECT_NEAR(h.distance, gap, 1e-3);
+      }
+      for (const auto& x : s->stimuli) {
+        if (x.taxel != 12) continue;
+        EXPECT_NEAR(x.v_TS_T.z(), mode == "relative" ? -0.1 : 0.0, 1e-6);
+        if (mode == "relative") EXPECT_NEAR(x.TTC, x.p_TS.z() / 0.1, 1e-3);
+        ++seen;
+      }
+    }
+    EXPECT_GT(seen, 10) << mode;
+  }
 }
 
 }  // namespace
