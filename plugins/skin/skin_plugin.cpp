@@ -79,7 +79,6 @@ class SkinPlugin : public plugin::Plugin {
 
   void configure(plugin::ConfigureContext& ctx) override {
     const auto& P = ctx.params();
-    world_ = &ctx.world();
     // Without a rate_hz in its world-file block the skin runs at 50 Hz (iCub skin rate).
     for (const auto& ps : ctx.world_spec().plugins) {
       if ((ps.name.empty() ? ps.type : ps.name) == ctx.instance_name() && ps.rate_hz == 0.0) {
@@ -121,23 +120,6 @@ class SkinPlugin : public plugin::Plugin {
       r.finish();
       Part part;
       part.name = name;
-      // Attachment.
-      skin::SkinAttachment attach;
-      attach.frame = r.get("frame").as_string();
-      Vec3 pos = r.has("position") ? r.at("position").as_vec3() : Vec3::Zero();
-      Vec3 rpy = Vec3::Zero();
-      if (r.has("rpy") && r.has("rpy_deg")) r.at("rpy_deg").fail("either rpy or rpy_deg, not both");
-      if (r.has("rpy")) rpy = r.at("rpy").as_vec3();
-      if (r.has("rpy_deg")) rpy = r.at("rpy_deg").as_vec3() * (M_PI / 180.0);
-      attach.X_FP = make_pose(pos, rotation_from_rpy(rpy));
-      const auto resolved = skin::resolve_attachment(attach, *resolver);
-      if (!resolved) {
-        std::string known;
-        for (const auto& k : resolver->known_frames()) known += (known.empty() ? "" : ", ") + k;
-        r.at("frame").fail("a body or frame of the world (known: " + known + ")");
-      }
-      part.attach = *resolved;
-      part.frame = attach.frame;
       // Layout.
       skin::LayoutOptions lo;
       if (r.has("normalize_normals")) lo.normalize_normals = r.at("normalize_normals").as_bool();
@@ -148,6 +130,31 @@ class SkinPlugin : public plugin::Plugin {
       if (file.is_relative()) file = base / file;
       if (!std::filesystem::exists(file)) layout_at.fail("an existing skin position file ('" + file.string() + "' is not)");
       part.layout = std::make_unique<skin::SkinLayout>(skin::load_skin_layout(file, lo));
+      // Attachment.
+      skin::SkinAttachment attach;
+      // The frame: as given, else the position file's frameName.
+      if (r.has("frame")) {
+        attach.frame = r.at("frame").as_string();
+      } else if (!part.layout->frame_name().empty()) {
+        attach.frame = part.layout->frame_name();
+      } else {
+        at.fail("a 'frame' (the position file has no frameName)");
+      }
+      Vec3 pos = r.has("position") ? r.at("position").as_vec3() : Vec3::Zero();
+      Vec3 rpy = Vec3::Zero();
+      if (r.has("rpy") && r.has("rpy_deg")) r.at("rpy_deg").fail("either rpy or rpy_deg, not both");
+      if (r.has("rpy")) rpy = r.at("rpy").as_vec3();
+      if (r.has("rpy_deg")) rpy = r.at("rpy_deg").as_vec3() * (M_PI / 180.0);
+      attach.X_FP = make_pose(pos, rotation_from_rpy(rpy));
+      const auto resolved = skin::resolve_attachment(attach, *resolver);
+      if (!resolved) {
+        std::string known;
+        for (const auto& k : resolver->known_frames()) known += (known.empty() ? "" : ", ") + k;
+        (r.has("frame") ? r.at("frame") : r.get("layout"))
+            .fail("a body or frame of the world for '" + attach.frame + "' (known: " + known + ")");
+      }
+      part.attach = *resolved;
+      part.frame = attach.frame;
       // Sensors.
       skin::ProximityOptions po = prox;
       if (r.has("rays")) po.rf.rays = static_cast<int>(r.at("rays").as_int(1, 1000));
@@ -312,7 +319,6 @@ class SkinPlugin : public plugin::Plugin {
 
   static constexpr double kDefaultRateHz = 50.0;
   std::unique_ptr<runner::RateSchedule> default_rate_;
-  const world::PhysicsWorld* world_ = nullptr;
   double h_ = 0.0005;
   double latency_ = 0.0;
   std::string point_name_;

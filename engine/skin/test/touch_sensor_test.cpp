@@ -91,3 +91,38 @@ TEST(skin_touch, NoiseIsSeededAndClamped) {
 
 }  // namespace
 }  // namespace periskin::skin
+
+#include "tests/support/test_paths.h"
+
+namespace periskin::skin {
+namespace {
+
+// Pressing onto iCub's left forearm skin (official V2 layout): at every taxel in turn, a
+// contact point 1 mm inside the cover raises pressure only within the contact radius and
+// gives one contact event centred within one taxel pitch of the press.
+TEST(skin_touch, PressOnTheIcubForearmLayout) {
+  PERISKIN_REQUIRE_SHARED();
+  const auto layout =
+      load_skin_layout(test::shared_dir() / "reference/icub-skin/positions/left_forearm_V2.txt");
+  TouchSensor touch(layout, {});
+  TouchResult out;
+  int presses = 0;
+  for (const auto& t : layout.taxels()) {
+    const Vec3 c = t.p_PT - 0.001 * t.n_P;
+    touch.sense(Pose::Identity(), {{c, 1.0, 9}}, nullptr, out);
+    for (const auto& u : layout.taxels()) {
+      if ((u.p_PT - c).norm() >= touch.options().contact_radius) {
+        ASSERT_EQ(out.pressure[static_cast<size_t>(u.id)], 0.0) << "press at " << t.id << ", taxel " << u.id;
+      }
+    }
+    EXPECT_GT(out.pressure[static_cast<size_t>(t.id)], 7.0);
+    ASSERT_EQ(out.events.size(), 1u) << t.id;
+    EXPECT_LT((out.events[0].cop_P - t.p_PT).norm(), kPitch) << t.id;
+    EXPECT_GT(out.events[0].normal_P.dot(t.n_P), 0.9);
+    ++presses;
+  }
+  EXPECT_EQ(presses, 240);
+}
+
+}  // namespace
+}  // namespace periskin::skin

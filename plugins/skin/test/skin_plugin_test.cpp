@@ -122,12 +122,15 @@ std::string error_of(const std::string& part_block, const std::string& extra = "
 
 TEST(skin_plugin, BadPartBlocksAreLocated) {
   EXPECT_EQ(error_of("{layout: slab.txt, frame: slab}"), "(no error)");
-  EXPECT_NE(error_of("{layout: slab.txt, frame: slob}").find("parts.slab.frame: expected a body or frame of the world (known: slab)"),
+  EXPECT_NE(error_of("{layout: slab.txt, frame: slob}").find("parts.slab.frame: expected a body or frame of the world for 'slob' (known: slab)"),
             std::string::npos);
   EXPECT_NE(error_of("{layout: nope.txt, frame: slab}").find("parts.slab.layout: expected an existing skin position file"),
             std::string::npos);
   EXPECT_NE(error_of("{layout: slab.txt, frame: slab, colour: red}").find("colour"), std::string::npos);
   EXPECT_NE(error_of("{layout: slab.txt, frame: slab, rays: 0}").find("parts.slab.rays"), std::string::npos);
+  EXPECT_NE(error_of("{layout: slab.txt}").find("parts.slab: expected a 'frame' (the position file has no frameName)"),
+            std::string::npos);
+  EXPECT_NE(error_of("{layout: slab.txt, frame: slab}", "      rays: 2000\n").find("rays"), std::string::npos);
 }
 
 TEST(skin_plugin, DefaultRateIs50Hz) {
