@@ -206,11 +206,12 @@ Mat3 random_rotation(core::RngStream& rng) {
   return q.normalized().toRotationMatrix();
 }
 
-void oblique_cases(world::ShapeType type, int* hits_out) {
+// 1000 seeded cases; `states` switches the culling path (wide field cones vs ray cones).
+void oblique_cases(world::ShapeType type, int* hits_out, bool states = false) {
   core::RngStream rng(20161, std::string("oblique/") + world::to_string(type));
   ProximityOptions o;
   o.rf.rays = 10;
-  o.states = false;
+  o.states = states;
   int hits = 0;
   for (int c = 0; c < 1000; ++c) {
     // A random taxel on a random part pose.
@@ -267,6 +268,14 @@ TEST(skin_proximity, CapsuleAndSphereMatchRayMarching) {
   EXPECT_GT(hits, 200);
 }
 
+TEST(skin_proximity, CullingWithStimulusStatesKeepsEveryHit) {
+  for (auto type : {world::ShapeType::kBox, world::ShapeType::kCylinder, world::ShapeType::kCapsule}) {
+    int hits = 0;
+    oblique_cases(type, &hits, true);
+    EXPECT_GT(hits, 200);
+  }
+}
+
 TEST(skin_shape_queries, ClosestPointAndInside) {
   world::ShapeSpec box;
   box.type = world::ShapeType::kBox;
@@ -276,6 +285,80 @@ TEST(skin_shape_queries, ClosestPointAndInside) {
   EXPECT_NEAR(*ray_entry(box, Vec3(-1, 0, 0), Vec3::UnitX(), 2.0), 0.9, 1e-15);
   EXPECT_FALSE(ray_entry(box, Vec3(-1, 0, 0), -Vec3::UnitX(), 2.0));
   EXPECT_FALSE(ray_entry(box, Vec3(-1, 0, 0), Vec3::UnitX(), 0.5));  // beyond t_max
+}
+
+}  // namespace
+}  // namespace periskin::skin
+
+namespace periskin::skin {
+namespace {
+
+// Culling never loses anything: a skin on a cylinder (normals spread around), random
+// stimuli of every shape around it, against a brute-force evaluation of every taxel, ray
+// and stimulus without any culling.
+TEST(skin_proximity, CullingMatchesBruteForceOnACylinderSkin) {
+  std::vector<Taxel> taxels;
+  for (int z = 0; z < 30; ++z) {
+    for (int a = 0; a < 36; ++a) {
+      Taxel t;
+      t.id = static_cast<int>(taxels.size());
+      const double phi = 2 * M_PI * a / 36;
+      t.n_P = Vec3(std::cos(phi), std::sin(phi), 0);
+      t.p_PT = 0.04 * t.n_P + Vec3(0, 0, -0.1 + z * 0.0065);
+      taxels.push_back(t);
+    }
+  }
+  const SkinLayout layout("cyl", "", static_cast<int>(taxels.size()), taxels);
+  core::RngStream rng(7, "brute");
+  for (int rays : {1, 10}) {
+    ProximityOptions o;
+    o.rf.rays = rays;
+    ProximitySensor sensor(layout, o);
+    const auto dirs = o.rf.ray_directions();
+    int total_hits = 0, total_states = 0;
+    for (int c = 0; c < 40; ++c) {
+      std::vector<Stimulus> stimuli;
+      for (int k = 0; k < 5; ++k) {
+        world::ShapeSpec s;
+        s.type = static_cast<world::ShapeType>(k % 4);
+        s.radius = rng.uniform(0.01, 0.04);
+        s.length = rng.uniform(0.02, 0.1);
+        s.size = Vec3(rng.uniform(0.01, 0.08), rng.uniform(0.01, 0.08), rng.uniform(0.01, 0.08));
+        const Vec3 c_P(rng.uniform(-0.25, 0.25), rng.uniform(-0.25, 0.25), rng.uniform(-0.3, 0.3));
+        stimuli.push_back(stimulus(s, make_pose(c_P, random_rotation(rng))));
+      }
+      ProximityResult out;
+      sensor.sense(Pose::Identity(), Vec3::Zero(), Vec3::Zero(), stimuli, out);
+      std::vector<TaxelHit> want;
+      int want_states = 0;
+      for (const auto& t : layout.taxels()) {
+        const Pose X_PT = taxel_pose(t.p_PT, t.n_P);
+        TaxelHit best{t.id, -1, std::numeric_limits<double>::infinity()};
+        for (size_t k = 0; k < stimuli.size(); ++k) {
+          const Pose X_SP = stimuli[k].X_WS.inverse();
+          double t_min = std::numeric_limits<double>::infinity();
+          for (const auto& d : dirs) {
+            if (auto h = ray_entry(stimuli[k].shape, X_SP * t.p_PT, X_SP.linear() * (X_PT.linear() * d), o.rf.range))
+              t_min = std::min(t_min, *h);
+          }
+          if (t_min < best.distance) best = {t.id, static_cast<int>(k), t_min};
+          if (std::isfinite(t_min) || o.rf.contains(X_PT.inverse() * stimuli[k].X_WS.translation())) ++want_states;
+        }
+        if (best.stimulus >= 0) want.push_back(best);
+      }
+      ASSERT_EQ(out.hits.size(), want.size()) << "case " << c;
+      for (size_t i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(out.hits[i].taxel, want[i].taxel);
+        EXPECT_EQ(out.hits[i].stimulus, want[i].stimulus);
+        EXPECT_NEAR(out.hits[i].distance, want[i].distance, 1e-12);
+      }
+      EXPECT_EQ(static_cast<int>(out.states.size()), want_states) << "case " << c;
+      total_hits += static_cast<int>(want.size());
+      total_states += want_states;
+    }
+    EXPECT_GT(total_hits, 500) << rays;
+    EXPECT_GT(total_states, 1000) << rays;
+  }
 }
 
 }  // namespace
