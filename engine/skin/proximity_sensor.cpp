@@ -21,6 +21,17 @@ inline bool ball_meets_cone(const Vec3& v, double dist, double R, const Vec3& a,
   return v.dot(a) >= dist * (c * cos_b - s * sin_b);
 }
 
+// The same for a cone of half-angle <= 90 deg, without square roots or divisions: the ball
+// misses the (convex) cone when it lies beyond the supporting plane through the apex on its
+// side, i.e. when rho cos(half) - a sin(half) > R (a = v.axis, rho = |v - a axis|), or
+// entirely behind the apex plane (a < -R). Conservative near the apex.
+inline bool ball_meets_narrow_cone(const Vec3& v, double dist2, double R, const Vec3& axis, double c, double s) {
+  const double a = v.dot(axis);
+  const double rhs = R + a * s;
+  if (a < -R || rhs < 0.0) return false;
+  return (dist2 - a * a) * c * c <= rhs * rhs;
+}
+
 }  // namespace
 
 ProximitySensor::ProximitySensor(const SkinLayout& layout, ProximityOptions options)
@@ -104,8 +115,10 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
       const double dist2 = v.squaredNorm();
       const double reach = cl.r + l.reach;
       if (dist2 > reach * reach) continue;
-      if (!ball_meets_cone(v, std::sqrt(dist2), l.s->bounding_radius + cl.r, cl.axis, cl.cos_open, cl.sin_open))
-        continue;
+      const double R = l.s->bounding_radius + cl.r;
+      const bool meets = cl.cos_open >= 0.0 ? ball_meets_narrow_cone(v, dist2, R, cl.axis, cl.cos_open, cl.sin_open)
+                                            : ball_meets_cone(v, std::sqrt(dist2), R, cl.axis, cl.cos_open, cl.sin_open);
+      if (!meets) continue;
       near_.push_back(&l);
     }
     if (near_.empty()) continue;
@@ -122,9 +135,8 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
         const double dist2 = v.squaredNorm();
         if (dist2 > l->reach * l->reach) continue;
         const double R = l->s->bounding_radius;
-        const double dist = std::sqrt(dist2);
-        const bool in_rays = ball_meets_cone(v, dist, R, n, cos_rays_, sin_rays_);
-        if (!in_rays && (!options_.states || !ball_meets_cone(v, dist, R, n, cos_half_, sin_half_))) continue;
+        const bool in_rays = ball_meets_narrow_cone(v, dist2, R, n, cos_rays_, sin_rays_);
+        if (!in_rays && (!options_.states || !ball_meets_narrow_cone(v, dist2, R, n, cos_half_, sin_half_))) continue;
         ++out.cone_tests;
         const Vec3 o_P = p - l->c_P;  // the taxel seen from the stimulus origin, in P
         double t_min = std::numeric_limits<double>::infinity();

@@ -231,16 +231,6 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
     }
   };
   update();  // warm
-  std::vector<double> ours;
-  for (int r = 0; r < repeats; ++r) ours.push_back(time_repeated(1, update).median_s);
-  size_t hits = 0, states_n = 0;
-  int64_t cone_tests = 0, ray_tests = 0;
-  for (const auto& res : results) {
-    hits += res.hits.size();
-    states_n += res.states.size();
-    cone_tests += res.cone_tests;
-    ray_tests += res.ray_tests;
-  }
   // Baseline: a whole-world rayTest per taxel ray, ignoring the taxel's own link.
   const auto dirs_T = o.rf.ray_directions();
   std::vector<std::vector<double>> nearest(s.layouts.size());
@@ -263,11 +253,24 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
       }
     }
   };
-  std::vector<double> base;
-  for (int r = 0; r < baseline_repeats; ++r) base.push_back(time_repeated(1, baseline).median_s);
+  // Interleaved, so that load from elsewhere on the machine hits both alike.
+  std::vector<double> ours, base;
+  const int per_round = std::max(1, repeats / baseline_repeats);
+  for (int r = 0; r < baseline_repeats; ++r) {
+    for (int k = 0; k < per_round; ++k) ours.push_back(time_repeated(1, update).median_s);
+    base.push_back(time_repeated(1, baseline).median_s);
+  }
+  size_t hits = 0, states_n = 0;
+  int64_t cone_tests = 0, ray_tests = 0;
+  for (const auto& res : results) {
+    hits += res.hits.size();
+    states_n += res.states.size();
+    cone_tests += res.cone_tests;
+    ray_tests += res.ray_tests;
+  }
   // Agreement where the baseline's first hit is a stimulus.
   double max_diff = 0.0, ours_vs_march = 0.0, bullet_vs_march = 0.0;
-  int compared = 0, missing = 0, marched = 0;
+  int compared = 0, missing = 0, marched = 0, bullet_false = 0, ours_wrong = 0;
   nlohmann::json per_object = nlohmann::json::object();
   for (size_t p = 0; p < s.layouts.size(); ++p) {
     for (size_t i = 0; i < nearest[p].size(); ++i) {
@@ -285,8 +288,10 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
         double truth = std::numeric_limits<double>::infinity();
         for (const auto& d : dirs_T) truth = std::min(truth, march(stimuli, X_WT.translation(), X_WT.linear() * d, o.rf.range));
         const double ours_d = it == results[p].hits.end() ? std::numeric_limits<double>::infinity() : it->distance;
-        ours_vs_march = std::max(ours_vs_march, std::isfinite(truth) == std::isfinite(ours_d) ? (std::isfinite(truth) ? std::abs(ours_d - truth) : 0.0) : 1.0);
-        bullet_vs_march = std::max(bullet_vs_march, std::isfinite(truth) ? std::abs(nearest[p][i] - truth) : 1.0);
+        if (std::isfinite(truth) != std::isfinite(ours_d)) ++ours_wrong;
+        else if (std::isfinite(truth)) ours_vs_march = std::max(ours_vs_march, std::abs(ours_d - truth));
+        if (!std::isfinite(truth)) ++bullet_false;  // Bullet hit a stimulus no ray reaches
+        else bullet_vs_march = std::max(bullet_vs_march, std::abs(nearest[p][i] - truth));
         ++marched;
       }
       if (it == results[p].hits.end()) {
@@ -317,8 +322,10 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
           {"baseline_agreement", {{"compared_taxels", compared}, {"missed_by_ours", missing}, {"max_abs_diff_m", max_diff}, {"max_abs_diff_m_by_object", per_object},
                                   {"disagreements_ray_marched", marched},
                                   {"ours_vs_ray_marching_max_abs_diff_m", ours_vs_march},
-                                  {"bullet_vs_ray_marching_max_abs_diff_m", bullet_vs_march}}},
-          {"repeats", repeats},
+                                  {"ours_hit_or_miss_wrong", ours_wrong},
+                                  {"bullet_vs_ray_marching_max_abs_diff_m", bullet_vs_march},
+                                  {"bullet_false_hits", bullet_false}}},
+          {"repeats", static_cast<int>(ours.size())},
           {"baseline_repeats", baseline_repeats}};
 }
 
