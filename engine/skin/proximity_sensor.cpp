@@ -90,7 +90,11 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
   out.clear();
   const double range = options_.rf.range;
   const Pose X_PW = X_WP.inverse();
-  const Mat3& R_WP = X_WP.linear();
+  const Mat3 R_PW = X_PW.linear();
+  // The part's own twist expressed in P (the taxels' velocities follow from it).
+  const Vec3 v_P_P = options_.relative_velocity ? Vec3(R_PW * v_WP) : Vec3::Zero();
+  const Vec3 w_P_P = options_.relative_velocity ? Vec3(R_PW * w_WP) : Vec3::Zero();
+  const bool part_moves = !v_P_P.isZero(0.0) || !w_P_P.isZero(0.0);
 
   // Stimuli in P, culled by the part's bounding sphere.
   local_.clear();
@@ -102,6 +106,8 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
     const Pose X_PS = X_PW * s.X_WS;
     l.c_P = X_PS.translation();
     l.R_SP = X_PS.linear().transpose();
+    l.v_S_P = R_PW * s.v_WS;
+    l.w_S_P = R_PW * s.w_WS;
     l.reach = range + s.bounding_radius;
     if ((l.c_P - center_P_).norm() <= radius_ + l.reach) local_.push_back(l);
   }
@@ -176,10 +182,11 @@ void ProximitySensor::sense(const Pose& X_WP, const Vec3& v_WP, const Vec3& w_WP
         st.taxel = ids_[ui];
         st.stimulus = l->index;
         st.p_TS = R_PT.transpose() * d_P;
-        // Velocities in W: of the stimulus point, and of the taxel point (rigid with P).
-        Vec3 v_W = l->s->v_WS + l->s->w_WS.cross(R_WP * (q_P - l->c_P));
-        if (options_.relative_velocity) v_W -= v_WP + w_WP.cross(R_WP * p);
-        st.v_TS_T = R_PT.transpose() * (R_WP.transpose() * v_W);
+        // Velocities (in W, expressed in P): of the stimulus point, minus the taxel's (rigid with P).
+        Vec3 v_P = l->v_S_P;
+        if (options_.point == StimulusPoint::kNearest) v_P += l->w_S_P.cross(q_P - l->c_P);
+        if (part_moves) v_P -= v_P_P + w_P_P.cross(p);
+        st.v_TS_T = R_PT.transpose() * v_P;
         st.D = pps_distance(st.p_TS);
         st.TTC = time_to_contact(st.p_TS, st.v_TS_T);
         st.ray_distance = t_min;

@@ -105,6 +105,8 @@ class ProximitySensor {
     const Stimulus* s = nullptr;
     Vec3 c_P = Vec3::Zero();  ///< origin of S in P
     Mat3 R_SP = Mat3::Identity();
+    Vec3 v_S_P = Vec3::Zero();  ///< stimulus origin velocity in W, expressed in P
+    Vec3 w_S_P = Vec3::Zero();
     double reach = 0.0;  ///< range + bounding radius
   };
 

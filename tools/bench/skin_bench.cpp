@@ -76,7 +76,7 @@ world::ObjectSpec object(const std::string& name, world::ShapeType type, const P
 }
 
 // The world of one benchmark: link colliders are convex hulls (as robot links from meshes
-// are: a 48-sided prism per arm link, a box hull for the torso), registered through the
+// are: a 64-sided prism (128 vertices) per arm link, a box hull for the torso), registered through the
 // engine's extension point like robot links; or primitives (btCylinderShape, btBoxShape).
 struct Scene {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -124,8 +124,9 @@ std::unique_ptr<Scene> make_scene(double pitch, bool hull_links) {
   for (const auto& l : s.links) {
     if (hull_links) {
       std::vector<Vec3> pts;
-      for (int k = 0; k < 48; ++k) {
-        const double a = 2 * M_PI * k / 48;
+      // 128 vertices: the robot loader's hull cap (SimRobotOptions::max_hull_vertices).
+      for (int k = 0; k < 64; ++k) {
+        const double a = 2 * M_PI * k / 64;
         for (double z : {-0.5 * l.length, 0.5 * l.length}) pts.emplace_back(l.radius * std::cos(a), l.radius * std::sin(a), z);
       }
       add_hull_link(s, l.name, pts, l.X_WL);
@@ -314,7 +315,11 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
           {"median_us_per_update", us},
           {"min_us_per_update", *std::min_element(ours.begin(), ours.end()) * 1e6},
           {"baseline_bullet_raytest_us_per_update", base_us},
+          {"baseline_min_us_per_update", *std::min_element(base.begin(), base.end()) * 1e6},
           {"ratio_baseline_to_ours", base_us / us},
+          // Minima are the better estimate on a loaded machine (long baseline runs are
+          // preempted far more often than short skin updates).
+          {"ratio_of_minima", *std::min_element(base.begin(), base.end()) / *std::min_element(ours.begin(), ours.end())},
           {"taxels_hit", hits},
           {"stimulus_states_found", states_n},
           {"taxel_stimulus_pairs_past_culling", cone_tests},
@@ -342,7 +347,7 @@ nlohmann::json skin_bench(const BenchOptions& opt) {
   // The same with primitive link colliders: Bullet's cheapest case, for reference.
   const auto fine_primitive = make_scene(0.0065, false);
   j["pitch_6.5mm_1ray_primitive_links"] = run_case(*fine_primitive, 1, true, repeats, base_repeats);
-  j["link_colliders"] = "convex hulls (48-sided prisms, box hull) unless *_primitive_links";
+  j["link_colliders"] = "convex hulls (64-sided prisms of 128 vertices, box hull) unless *_primitive_links";
   j["goal"] = "under 150 us per update and more than 100x faster than the baseline (1 ray, 4000+ taxels)";
   return j;
 }
