@@ -139,6 +139,23 @@ robot::SimRobot& PhysicsWorld::add_robot(const RobotSpec& spec,
     info.link_index = i;
     register_body(const_cast<btCollisionObject*>(obj), info);
   }
+  // Stimulus frames: a sphere fixed in the body that carries the frame.
+  for (const auto& sf : spec.stimulus_frames) {
+    const robot::Kinematics& kin = sim->kinematics();
+    if (!kin.has_frame(sf.frame)) {
+      throw core::InputError("stimulus_frames: '" + sf.frame + "' is not a frame of robot '" +
+                             spec.name + "'");
+    }
+    const std::string body = spec.name + "/" + links[kin.frame_body(sf.frame)].name;
+    const auto id = find(body);
+    if (!id) throw core::InputError("stimulus_frames: '" + sf.frame + "' is on a link without collision geometry");
+    BodyInfo& info = impl_->entry(*id).info;
+    if (info.stimulus) throw core::InputError("stimulus_frames: link " + body + " has a stimulus already");
+    info.stimulus = true;
+    info.shape.type = ShapeType::kSphere;
+    info.shape.radius = sf.radius;
+    info.X_BS = kin.frame_in_body(sf.frame);
+  }
   impl_->robots.push_back(std::move(sim));
   return *impl_->robots.back();
 }

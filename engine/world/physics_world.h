@@ -40,7 +40,8 @@ struct BodyInfo {
   std::string name;  ///< object name, or "<robot>/<link>"
   BodyKind kind = BodyKind::kObject;
   Motion motion = Motion::kDynamic;
-  ShapeSpec shape;  ///< objects only
+  ShapeSpec shape;  ///< objects; robot links that are stimulus sources
+  Pose X_BS = Pose::Identity();  ///< pose of `shape` in the body frame B
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};
   bool stimulus = false;
   std::string robot;  ///< robot links only

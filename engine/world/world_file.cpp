@@ -92,7 +92,7 @@ ShapeSpec parse_shape(const MapReader& obj, const Located& at) {
 
 RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   MapReader m(at, {"name", "urdf", "position", "rpy", "rpy_deg", "fixed_base", "initial_joints",
-                   "locked_joints", "control"});
+                   "locked_joints", "control", "stimulus_frames"});
   RobotSpec r;
   r.name = m.get("name").as_string();
   if (r.name.empty()) m.at("name").fail("a non-empty name");
@@ -117,6 +117,18 @@ RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   if (m.has("control")) {
     r.control = m.at("control").as_string();
     if (r.control != "motor" && r.control != "pd") m.at("control").fail("'motor' or 'pd'");
+  }
+  if (m.has("stimulus_frames")) {
+    const Located list = m.at("stimulus_frames");
+    if (!list.node.IsSequence()) list.fail("a list of {frame, radius} blocks");
+    for (size_t i = 0; i < list.node.size(); ++i) {
+      MapReader f(list.element(list.node[i], i), {"frame", "radius"});
+      StimulusFrameSpec sf;
+      sf.frame = f.get("frame").as_string();
+      if (f.has("radius")) sf.radius = f.at("radius").as_double(1e-4, 1.0, "m");
+      f.finish();
+      r.stimulus_frames.push_back(sf);
+    }
   }
   m.finish();
   return r;

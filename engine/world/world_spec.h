@@ -54,6 +54,13 @@ struct ObjectSpec {
   bool stimulus = false;  ///< sensed by the skin as a stimulus
 };
 
+/// A robot link that the skin senses as a stimulus: a sphere at a frame of the robot
+/// (e.g. the index fingertip for double touch).
+struct StimulusFrameSpec {
+  std::string frame;
+  double radius = 0.008;  ///< m
+};
+
 struct RobotSpec {
   std::string name;
   std::filesystem::path urdf;  ///< as written (package:// URIs are kept unresolved)
@@ -62,6 +69,7 @@ struct RobotSpec {
   std::map<std::string, double> initial_joints;  ///< rad or m, by URDF joint name
   std::vector<std::string> locked_joints;
   std::string control = "motor";  ///< "motor" (Bullet joint motors) or "pd" (PD torques)
+  std::vector<StimulusFrameSpec> stimulus_frames;
 };
 
 struct PluginSpec {
