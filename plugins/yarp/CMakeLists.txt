@@ -1,0 +1,41 @@
+# plugins/yarp: the clean-room YARP wire-protocol library (periskin_yarp_wire), its tests
+# and fuzz targets. The simulator-side adapter plugin will live beside it.
+
+file(GLOB periskin_yarp_wire_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp)
+add_library(periskin_yarp_wire STATIC ${periskin_yarp_wire_sources})
+set_target_properties(periskin_yarp_wire PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(periskin_yarp_wire PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(periskin_yarp_wire PUBLIC periskin Threads::Threads)
+
+# The CLI's `periskin yarp-nameserver` (tools/periskin/yarp_nameserver_command.cpp).
+set_property(GLOBAL APPEND PROPERTY PERISKIN_CLI_LIBS periskin_yarp_wire)
+
+# Unit tests (label unit) and the longer loopback tests (label slow).
+file(GLOB periskin_yarp_test_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
+file(GLOB periskin_yarp_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
+file(GLOB periskin_yarp_slow_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_slow_test.cpp)
+if(periskin_yarp_slow_tests)
+  list(REMOVE_ITEM periskin_yarp_unit_tests ${periskin_yarp_slow_tests})
+endif()
+periskin_add_gtest(NAME yarp_wire_test
+  SOURCES ${periskin_yarp_unit_tests} ${periskin_yarp_test_support}
+  LIBS periskin_yarp_wire LABELS unit)
+if(periskin_yarp_slow_tests)
+  periskin_add_gtest(NAME yarp_wire_slow_test
+    SOURCES ${periskin_yarp_slow_tests} ${periskin_yarp_test_support}
+    LIBS periskin_yarp_wire LABELS slow)
+endif()
+
+# libFuzzer targets, only with -DPERISKIN_FUZZ=ON and clang (see README.md).
+option(PERISKIN_FUZZ "Build the libFuzzer targets of plugins/yarp (clang only)" OFF)
+if(PERISKIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PERISKIN_FUZZ=ON needs clang (CXX=clang++); found ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  foreach(fuzzer bottle_decoder handshake_decoder text_parser)
+    add_executable(yarp_fuzz_${fuzzer} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${fuzzer}_fuzz.cpp)
+    target_link_libraries(yarp_fuzz_${fuzzer} PRIVATE periskin_yarp_wire)
+    target_compile_options(yarp_fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined -g)
+    target_link_options(yarp_fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
