@@ -120,7 +120,7 @@ std::string ByteSource::read_line(std::size_t max_bytes) {
 
 void BufferSource::read(std::uint8_t* dst, std::size_t n) {
   if (n > size_ - pos_) {
-    throw ConnectionClosed("truncated input: wanted " + std::to_string(n) + " bytes at offset " +
+    throw WireError("truncated input: wanted " + std::to_string(n) + " bytes at offset " +
                            std::to_string(pos_) + ", " + std::to_string(size_ - pos_) +
                            " left");
   }
