@@ -1,6 +1,8 @@
 // Message framing and payload composition (message.h).
 #include "plugins/yarp/wire/message.h"
 
+#include <algorithm>
+
 #include "engine/core/error.h"
 #include "plugins/yarp/wire/bottle_codec.h"
 #include "plugins/yarp/wire/wire_error.h"
@@ -46,8 +48,15 @@ Bytes read_framed_payload(ByteSource& src, const DecodeLimits& limits) {
                       " bytes (the limit)");
     }
   }
-  Bytes payload(total);
-  src.read(payload.data(), total);
+  // Grow with the bytes that actually arrive, so an announced size costs nothing.
+  Bytes payload;
+  constexpr std::size_t kChunk = 64 * 1024;
+  while (payload.size() < total) {
+    const std::size_t n = std::min(kChunk, total - payload.size());
+    const std::size_t at = payload.size();
+    payload.resize(at + n);
+    src.read(payload.data() + at, n);
+  }
   return payload;
 }
 

@@ -44,6 +44,8 @@ class Socket {
   bool wait_readable(int timeout_ms);
   /// The peer's IPv4 address, or "" when unknown.
   std::string peer_ip() const;
+  /// Half-closes: no more sends (the peer reads end of stream), receiving still works.
+  void shutdown_write();
   /// Wakes any thread blocked on this socket (shutdown both directions).
   void shutdown();
   void close();
