@@ -224,3 +224,40 @@ TEST(yarpGolden, OurPortAnswersCapturedAdminClientExactly) {
   asrc.read(got.data(), got.size());
   EXPECT_EQ(got, expected);
 }
+
+// The captured clients of yarpserver-as-a-port (exp2: a binary `query` and `bot query`
+// over tcp, a text `query` over CONNECT, an admin [ver] over CONNACK) get the captured
+// answers from our name server, byte for byte.
+TEST(yarpGolden, OurNameServerAnswersCapturedPortClientsExactly) {
+  PERISKIN_REQUIRE_SHARED();
+  NameServerOptions o;
+  o.port = 0;
+  NameServer server(o);
+  server.start();
+  server.handle({"register", "/srv", "tcp", "127.0.0.1", "10002"}, "127.0.0.1");
+
+  for (int stream : {10, 13}) {
+    SCOPED_TRACE("exp2 stream " + std::to_string(stream));
+    const auto s = capture_stream("exp2", stream);
+    Socket sock = Socket::connect("127.0.0.1", server.port());
+    sock.send_all(seg(s, kC2S, 0), 1000);
+    SocketSource src(sock, 3000);
+    decode_header_reply(src);
+    sock.send_all(seg(s, kC2S, 1), 1000);
+    const Bytes expected = seg(s, kS2C, 1);
+    Bytes got(expected.size());
+    src.read(got.data(), got.size());
+    EXPECT_EQ(got, expected);
+  }
+  for (int stream : {21, 22}) {
+    SCOPED_TRACE("exp2 stream " + std::to_string(stream));
+    const auto s = capture_stream("exp2", stream);
+    Socket sock = Socket::connect("127.0.0.1", server.port());
+    sock.send_all(s.joined(kC2S), 1000);
+    const Bytes expected = s.joined(kS2C);
+    Bytes got(expected.size());
+    SocketSource src(sock, 3000);
+    src.read(got.data(), got.size());
+    EXPECT_EQ(got, expected);
+  }
+}

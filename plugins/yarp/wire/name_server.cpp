@@ -5,7 +5,9 @@
 #include <set>
 
 #include "engine/core/log.h"
-#include "plugins/yarp/wire/carrier.h"
+#include "plugins/yarp/wire/bottle_codec.h"
+#include "plugins/yarp/wire/bottle_text.h"
+#include "plugins/yarp/wire/message.h"
 #include "plugins/yarp/wire/name_protocol.h"
 #include "plugins/yarp/wire/wire_error.h"
 
@@ -22,7 +24,98 @@ std::string join(const std::vector<std::string>& w, std::size_t from) {
   return s;
 }
 
+// A command Bottle as words: strings and vocabs as they are, numbers printed.
+std::vector<std::string> words_of(const Bottle& b) {
+  std::vector<std::string> w;
+  for (const auto& v : b) {
+    if (v.is_string()) w.push_back(v.as_string());
+    else if (v.is_vocab()) w.push_back(v.as_vocab());
+    else if (v.is_list()) w.push_back(v.as_list().to_string());
+    else w.push_back(format_value(v));
+  }
+  return w;
+}
+
+Bottle entry(const Contact& c) {
+  return Bottle{Value::string("port"),
+                Value::list(Bottle{Value::string("name"), Value::string(c.name)}),
+                Value::list(Bottle{Value::string("ip"), Value::string(c.host)}),
+                Value::list(Bottle{Value::string("port_number"), Value::int32(c.port)}),
+                Value::list(Bottle{Value::string("carrier"), Value::string(c.carrier)})};
+}
+
 }  // namespace
+
+std::optional<Bottle> NameServer::handle_bot(const std::vector<std::string>& w) const {
+  if (w.size() < 2 || w[0] != "bot") return std::nullopt;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (w[1] == "query" && w.size() >= 3) {
+    auto it = ports_.find(w[2]);
+    if (it == ports_.end()) {
+      return Bottle{Value::string("port"),
+                    Value::list(Bottle{Value::string("error"), Value::int32(-2), Value::string("port not known")})};
+    }
+    return entry(it->second);
+  }
+  if (w[1] == "list") {
+    Bottle reply{Value::string("ports")};
+    for (const auto& [name, c] : ports_) {
+      if (c.carrier != "mcast") reply.add(Value::list(entry(c)));
+    }
+    return reply;
+  }
+  return std::nullopt;
+}
+
+void NameServer::serve_as_port(Socket& s, SocketSource& src, const ConnectionHeader& h) {
+  const bool text = carrier_is_text(h.carrier);
+  for (;;) {
+    if (!src.has_buffered() && !s.wait_readable(options_.timeout_ms)) {
+      throw WireError("name server: idle connection timed out");
+    }
+    PortCommand cmd;
+    std::optional<Bottle> bottle;
+    if (text) {
+      const std::string line = src.read_line(options_.limits.max_line_bytes);
+      if (line.empty()) continue;
+      cmd = parse_text_command(line);
+      if (cmd.is_data() || cmd.ch == 'a') bottle = parse_text(src.read_line(options_.limits.max_line_bytes));
+    } else {
+      Payload p = decode_payload(read_framed_payload(src, options_.limits), WireVersion::kYarp3, options_.limits);
+      cmd = p.command;
+      bottle = std::move(p.bottle);
+    }
+    Bytes out;
+    if (cmd.ch == 'a') {
+      const auto w = words_of(*bottle);
+      const Bottle reply = !w.empty() && w[0] == "ver"
+                               ? Bottle{Value::vocab32("ver"), Value::int32(1), Value::int32(2), Value::int32(3)}
+                               : Bottle{Value::vocab32("fail")};
+      if (text) put_text(out, format_text(reply) + "\r\n");
+      else append_bottle(out, reply);
+    } else if (cmd.is_data()) {
+      const auto w = words_of(*bottle);
+      if (auto b = handle_bot(w)) {
+        if (text) put_text(out, format_text(*b) + "\r\n");
+        else append_bottle(out, *b);
+      } else {
+        // yarpserver answers everything else in the legacy text form, even here.
+        std::vector<std::string> words = w;
+        if (!words.empty() && words[0] == "bot") words.erase(words.begin());
+        for (const auto& line : handle(words, s.peer_ip())) put_text(out, line + "\r\n");
+      }
+    } else if (cmd.ch != 'q') {
+      throw WireError(std::string("name server: unsupported PortCommand '") + cmd.ch + "'");
+    }
+    if (h.carrier == Carrier::kTextAck) put_text(out, "<ACK>\r\n");
+    else if (h.carrier == Carrier::kTcp) {
+      const Bytes ack = encode_ack();
+      out.insert(out.end(), ack.begin(), ack.end());
+    }
+    if (!out.empty()) s.send_all(out, options_.timeout_ms);
+    if (cmd.ch == 'q') return;
+  }
+}
 
 NameServer::NameServer(NameServerOptions options)
     : options_(std::move(options)), listener_("name server", options_.max_connections) {}
@@ -44,8 +137,9 @@ void NameServer::serve(Socket& s) {
   try {
     const ConnectionHeader h = decode_connection_header(src, options_.limits);
     if (h.carrier != Carrier::kNameServer) {
-      throw WireError(std::string("this name server speaks only the text protocol "
-                                  "(NAME_SERVER ...), not the ") + to_string(h.carrier) + " carrier");
+      s.send_all(encode_header_reply(h.carrier, listener_.port(), h.sender), options_.timeout_ms);
+      serve_as_port(s, src, h);
+      return;
     }
     const auto words = read_name_command(src, options_.limits);
     std::string reply;

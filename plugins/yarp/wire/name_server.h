@@ -1,6 +1,8 @@
 // NameServer: a small name server compatible with `yarpserver`'s text protocol (query,
 // register, unregister, list, set/get/check, route, announce), so that tests and users
-// without YARP can run everything. It keeps its table in memory.
+// without YARP can run everything. It keeps its table in memory. Like yarpserver it is
+// also the port /root: commands sent as Bottles over tcp or text carriers get the same
+// legacy text replies (and Bottles for `bot query` / `bot list`).
 #pragma once
 
 #include <map>
@@ -9,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "plugins/yarp/wire/bottle.h"
+#include "plugins/yarp/wire/carrier.h"
 #include "plugins/yarp/wire/contact.h"
 #include "plugins/yarp/wire/limits.h"
 #include "plugins/yarp/wire/listener.h"
@@ -42,9 +46,14 @@ class NameServer {
   /// it can be tested without sockets.
   std::vector<std::string> handle(const std::vector<std::string>& words, const std::string& peer_ip);
   std::optional<Contact> lookup(const std::string& name) const;
+  /// The Bottle replies of `bot query PORT` and `bot list` (the only commands yarpserver
+  /// answers with a Bottle); nullopt for any other command.
+  std::optional<Bottle> handle_bot(const std::vector<std::string>& words) const;
 
  private:
   void serve(Socket& s);
+  /// /root as an ordinary port: commands arrive as Bottles (tcp or text carriers).
+  void serve_as_port(Socket& s, SocketSource& src, const ConnectionHeader& h);
   int assign_port_locked();
 
   NameServerOptions options_;
