@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <ostream>
 
 #include "engine/core/error.h"
 #include "plugins/yarp/wire/bottle_text.h"
@@ -264,5 +265,8 @@ const Value* Bottle::find(std::string_view key) const {
 }
 
 std::string Bottle::to_string() const { return format_text(*this); }
+
+std::ostream& operator<<(std::ostream& os, const Bottle& b) { return os << format_text(b); }
+std::ostream& operator<<(std::ostream& os, const Value& v) { return os << format_value(v); }
 
 }  // namespace periskin::yarp

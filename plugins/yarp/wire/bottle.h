@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -138,5 +139,9 @@ class Bottle {
  private:
   std::vector<Value> items_;
 };
+
+/// The text form, for logs and test failure messages.
+std::ostream& operator<<(std::ostream& os, const Bottle& b);
+std::ostream& operator<<(std::ostream& os, const Value& v);
 
 }  // namespace periskin::yarp

@@ -120,7 +120,7 @@ class Decoder {
                       std::to_string(left) + " bytes left");
     }
     Bottle b;
-    b.reserve(std::min<std::size_t>(n, left == static_cast<std::size_t>(-1) ? 4096 : n));
+    b.reserve(std::min<std::size_t>(n, 4096));  // grow with the data, not the announced count
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t t = spec != 0 ? spec : src_.read_i32();
       b.add(element(t, depth));

@@ -9,8 +9,10 @@ namespace periskin::yarp {
 struct DecodeLimits {
   /// Largest message payload (sum of the index block lengths), and largest raw reply.
   std::size_t max_message_bytes = 16u << 20;  // 16 MiB (a 640x480 RGB image is 0.9 MiB)
-  /// Largest element count of one list (a nested list counts separately).
-  std::size_t max_list_length = 1u << 20;
+  /// Largest element count of one list (a nested list counts separately). A decoded
+  /// element takes about 64 bytes of memory: 512 Ki elements (a 640x480 depth Vector
+  /// fits) cost at most 32 MiB.
+  std::size_t max_list_length = 1u << 19;
   /// Deepest list nesting; the top-level Bottle is depth 1.
   std::size_t max_depth = 32;
   /// Longest string or blob.

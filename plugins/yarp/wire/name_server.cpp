@@ -70,9 +70,8 @@ std::optional<Bottle> NameServer::handle_bot(const std::vector<std::string>& w) 
 void NameServer::serve_as_port(Socket& s, SocketSource& src, const ConnectionHeader& h) {
   const bool text = carrier_is_text(h.carrier);
   for (;;) {
-    if (!src.has_buffered() && !s.wait_readable(options_.timeout_ms)) {
-      throw WireError("name server: idle connection timed out");
-    }
+    // Idle connections may wait (stop() wakes them); a started message must be quick.
+    if (!src.has_buffered() && !s.wait_readable(-1)) continue;
     PortCommand cmd;
     std::optional<Bottle> bottle;
     if (text) {
