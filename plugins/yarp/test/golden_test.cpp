@@ -261,3 +261,57 @@ TEST(yarpGolden, OurNameServerAnswersCapturedPortClientsExactly) {
     EXPECT_EQ(got, expected);
   }
 }
+
+// A YARP writer connected over the text carrier (exp5 stream 27: `yarp connect /w
+// /py/text text`) is read by our input port.
+TEST(yarpGolden, OurInputPortReadsACapturedTextCarrierWriter) {
+  PERISKIN_REQUIRE_SHARED();
+  const auto s = capture_stream("exp5", 27);
+  InputPort in("/py/text");
+  in.open();
+  Socket sock = Socket::connect("127.0.0.1", in.port());
+  sock.send_all(s.joined(kC2S), 1000);
+  const auto m = in.read_wait(3000);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->sender, "/w");
+  EXPECT_EQ(m->bottle, parse_text("hello \"via text\" 1 2.5 [ok] (x y)"));
+  // Only the welcome line comes back on the plain text carrier.
+  SocketSource src(sock, 3000);
+  EXPECT_EQ(src.read_line(100), "Welcome /w");
+}
+
+// `yarp connect /w /py/in`, `yarp disconnect /w /py/in` as captured (exp4 streams 37, 38,
+// 43, 44: text_ack admin sessions to /w): our output port /w gives the same answers, and
+// really connects and disconnects.
+TEST(yarpGolden, YarpConnectAndDisconnectSessionsAgainstOurOutputPort) {
+  PERISKIN_REQUIRE_SHARED();
+  NameServerOptions nso;
+  nso.port = 0;
+  NameServer names(nso);
+  names.start();
+  PortOptions o;
+  o.name_server = NameServerAddress{"127.0.0.1", names.port()};
+  InputPort in("/py/in", o);
+  in.open();
+  OutputPort out("/w", o);
+  out.open();
+  auto session = [&](int stream) {
+    SCOPED_TRACE("exp4 stream " + std::to_string(stream));
+    const auto s = capture_stream("exp4", stream);
+    Socket sock = Socket::connect("127.0.0.1", out.port());
+    sock.send_all(s.joined(kC2S), 1000);
+    const Bytes expected = s.joined(kS2C);
+    Bytes got(expected.size());
+    SocketSource src(sock, 3000);
+    src.read(got.data(), got.size());
+    EXPECT_EQ(std::string(got.begin(), got.end()), std::string(expected.begin(), expected.end()));
+  };
+  session(37);  // [list] [out] "/py/in": nothing yet
+  session(38);  // [add] "tcp://py/in"
+  ASSERT_TRUE(out.wait_for_connections(1, 3000));
+  session(43);  // [list] [out] "/py/in": (from "/w") (to "/py/in") (carrier tcp)
+  out.write(Bottle{Value::string("hello")});
+  ASSERT_TRUE(in.read_wait(3000));
+  session(44);  // [del] "/py/in"
+  EXPECT_TRUE(out.connections().empty());
+}

@@ -75,6 +75,7 @@ void Listener::stop() {
     if (!running_ && connections_.empty() && !accept_thread_.joinable()) return;
     running_ = false;
   }
+  listen_socket_.shutdown();  // wakes the accept thread's poll at once (Linux)
   if (accept_thread_.joinable()) accept_thread_.join();
   listen_socket_.close();
   std::list<std::unique_ptr<Connection>> conns;
