@@ -74,7 +74,8 @@ TEST(yarpProtocolPieces, RegistrationLines) {
   EXPECT_FALSE(parse_registration("*** end of message"));
   EXPECT_FALSE(parse_registration("registration name /r ip 127.0.0.1 port 99999 type tcp"));
   EXPECT_FALSE(parse_registration("registration name /r ip 127.0.0.1 port x type tcp"));
-  BufferSource bad(text("NAME_SERVER"));
+  const Bytes short_command = text("NAME_SERVER");
+  BufferSource bad(short_command);
   std::uint8_t magic[8];
   bad.read(magic, 8);
   EXPECT_THROW(read_name_command(bad), WireError);

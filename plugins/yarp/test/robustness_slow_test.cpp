@@ -3,6 +3,7 @@
 // which must not block the writer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <random>
@@ -168,10 +169,14 @@ TEST(yarpRobustness, DeadReaderNeverBlocksTheWriter) {
   });
   out.connect(Contact{"/dead", "127.0.0.1", fake_port, "tcp"});
   std::vector<double> skin(384, 1.0);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 2000; ++i) out.write_vector(skin, Stamp{i, 0.0});
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(ms, 500.0) << "2000 writes took " << ms << " ms";
+  // A blocking write would wait for the missing ack (io_timeout_ms = 800 ms).
+  double worst_ms = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    out.write_vector(skin, Stamp{i, 0.0});
+    worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  EXPECT_LT(worst_ms, 200.0) << "the slowest write took " << worst_ms << " ms";
   EXPECT_GT(out.stats().dropped, 1000u);
   // The port gives up on it after io_timeout_ms.
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));

@@ -52,6 +52,7 @@ class BufferSource : public ByteSource {
  public:
   BufferSource(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
   explicit BufferSource(const Bytes& bytes) : BufferSource(bytes.data(), bytes.size()) {}
+  BufferSource(Bytes&&) = delete;  // it would read a destroyed temporary
   void read(std::uint8_t* dst, std::size_t n) override;
   std::size_t remaining() const override { return size_ - pos_; }
   std::size_t position() const { return pos_; }
