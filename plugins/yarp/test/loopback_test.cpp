@@ -78,6 +78,7 @@ TEST_F(yarpLoopback, OutputToInputWiredByAdminAdd) {
 
   connect_ports(names, "/test/out", "/test/in");
   ASSERT_TRUE(out.wait_for_connections(1, 3000));
+  connect_ports(names, "/test/out", "/test/in");  // again: still one connection
   EXPECT_EQ(out.connections(), std::vector<std::string>{"/test/in"});
 
   const Bottle b = parse_text("hello \"a string\" 42 -7 3.14 (1 2 3) [ok] {1 2 255}");

@@ -55,6 +55,13 @@ void OutputPort::connect(const Contact& target, Carrier carrier) {
     throw core::InputError(std::string("yarp: output connections use tcp or fast_tcp, not ") + to_string(carrier));
   }
   if (!is_open()) throw core::Error("yarp: port " + name() + " is not open");
+  {
+    // Connecting twice to the same port is a no-op, as in YARP.
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& c : connections_) {
+      if (!target.name.empty() && c->target == target.name && !c->closing) return;
+    }
+  }
   const int timeout = options().io_timeout_ms;
   Socket s = Socket::connect(target.host, target.port, timeout);
   try {

@@ -32,7 +32,8 @@ class OutputPort : public PortCore {
   /// Opens a connection to a named input port (looked up on the name server).
   /// Throws core::Error when the port is unknown or unreachable.
   void connect(const std::string& target, Carrier carrier = Carrier::kTcp);
-  /// Opens a connection to a port at a known address (no name server needed).
+  /// Opens a connection to a port at a known address (no name server needed). A second
+  /// connection to the same port name is not made.
   void connect(const Contact& target, Carrier carrier = Carrier::kTcp);
   /// Closes the connection(s) to target (sending "q"); returns whether one existed.
   bool disconnect(const std::string& target);
