@@ -20,10 +20,12 @@ endif()
 periskin_add_gtest(NAME yarp_wire_test
   SOURCES ${periskin_yarp_unit_tests} ${periskin_yarp_test_support}
   LIBS periskin_yarp_wire LABELS unit)
-if(periskin_yarp_slow_tests)
+if(PERISKIN_BUILD_TESTS AND periskin_yarp_slow_tests)
   periskin_add_gtest(NAME yarp_wire_slow_test
     SOURCES ${periskin_yarp_slow_tests} ${periskin_yarp_test_support}
     LIBS periskin_yarp_wire LABELS slow)
+  # nameserver_cli_slow_test runs the `periskin` executable.
+  add_dependencies(yarp_wire_slow_test periskin_cli)
 endif()
 
 # libFuzzer targets, only with -DPERISKIN_FUZZ=ON and clang (see README.md).

@@ -118,6 +118,7 @@ TEST_F(yarpLoopback, InputSubscribesByReverseConnection) {
   in.connect_from("/rev/out", Carrier::kTcp);
   ASSERT_TRUE(out.wait_for_connections(1, 3000));
   EXPECT_EQ(out.connections(), std::vector<std::string>{"/rev/in"});
+  EXPECT_TRUE(out.input_names().empty());  // reversed: an output of /rev/out, not an input
   for (int i = 0; i < 5; ++i) {
     out.write(Bottle{Value::int32(i)});
     ASSERT_TRUE(out.flush(3000));

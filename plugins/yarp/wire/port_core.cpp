@@ -116,14 +116,17 @@ void PortCore::serve_messages(Socket& socket, SocketSource& src, const Connectio
   struct InputGuard {
     PortCore& core;
     std::multiset<std::string>::iterator it;
+    bool listed = true;
     InputGuard(PortCore& c, const std::string& n) : core(c) {
       std::lock_guard<std::mutex> lock(core.inputs_mutex_);
       it = core.inputs_.insert(n);
     }
-    ~InputGuard() {
+    void release() {
       std::lock_guard<std::mutex> lock(core.inputs_mutex_);
-      core.inputs_.erase(it);
+      if (listed) core.inputs_.erase(it);
+      listed = false;
     }
+    ~InputGuard() { release(); }
   } guard(*this, header.sender);
 
   const bool text = carrier_is_text(header.carrier);
@@ -152,6 +155,7 @@ void PortCore::serve_messages(Socket& socket, SocketSource& src, const Connectio
       if (cmd.ch == 'r') {
         if (text) throw WireError("reverse connections need a tcp carrier");
         if (carrier_has_acks(header.carrier)) socket.send_all(encode_ack(), timeout);
+        guard.release();  // from now on it is one of our outputs, not an input
         if (!on_reverse(socket, header)) {
           core::log().warn("yarp: port {}: {} asked for a reverse connection, which this port does not "
                            "support",
