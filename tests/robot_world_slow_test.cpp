@@ -79,3 +79,37 @@ TEST(RobotWorld, BadRobotEntriesAreNamed) {
 
 }  // namespace
 }  // namespace periskin::test
+
+namespace periskin::test {
+namespace {
+
+TEST(RobotWorld, StimulusFramesMakeRobotPointsStimuli) {
+  world::WorldSpec spec = world::load_world_file(source_dir() / "worlds/icub_pose.yaml");
+  spec.plugins.clear();
+  spec.robots[0].stimulus_frames.push_back({"r_hand_index_tip", 0.008});
+  runner::Simulation sim(std::move(spec), "/tmp/periskin_robot_world");
+  auto& w = sim.world();
+  const auto id = w.find("icub/r_hand_index");
+  ASSERT_TRUE(id.has_value());
+  const auto& info = w.info(*id);
+  EXPECT_TRUE(info.stimulus);
+  EXPECT_EQ(info.shape.type, world::ShapeType::kSphere);
+  EXPECT_DOUBLE_EQ(info.shape.radius, 0.008);
+  // The sphere sits exactly at the fingertip frame.
+  EXPECT_TRUE((w.pose(*id) * info.X_BS).isApprox(w.frame_pose("icub", "r_hand_index_tip"), 1e-9));
+
+  world::WorldSpec bad = world::load_world_file(source_dir() / "worlds/icub_pose.yaml");
+  bad.plugins.clear();
+  bad.robots[0].stimulus_frames.push_back({"no_such_frame", 0.008});
+  try {
+    runner::Simulation s2(std::move(bad), "/tmp/periskin_robot_world");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'no_such_frame' is not a frame of robot 'icub'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace periskin::test
