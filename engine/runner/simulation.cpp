@@ -118,7 +118,11 @@ void Simulation::step() {
     inst->plugin->pre_step(ctx);
     ++inst->pre_steps;
   }
-  world_->step();
+  if (spec_.mode == world::RunMode::kRealRobot) {
+    world_->advance_clock();
+  } else {
+    world_->step();
+  }
   bus_.set_clock(k, world_->time());
   const world::PhysicsWorld& snapshot = *world_;
   for (auto* inst : order_) {
@@ -130,6 +134,8 @@ void Simulation::step() {
 }
 
 void Simulation::run(double duration, bool realtime, const ProgressFn& progress) {
+  // A real robot lives in wall-clock time.
+  realtime = realtime || spec_.mode == world::RunMode::kRealRobot;
   const int64_t end_step = static_cast<int64_t>(std::llround(duration / spec_.physics.time_step));
   const auto start = Clock::now();
   const double start_sim = world_->time();
@@ -170,6 +176,7 @@ nlohmann::json Simulation::summary() const {
   nlohmann::json j;
   j["world"] = spec_.name;
   j["world_file"] = spec_.file.string();
+  j["mode"] = spec_.mode == world::RunMode::kRealRobot ? "real_robot" : "simulation";
   j["seed"] = spec_.seed;
   j["steps"] = world_->step_count();
   j["time_step_s"] = spec_.physics.time_step;

@@ -4,7 +4,8 @@
 // Step k (from t_k = k*dt to t_{k+1}):
 //   1. bus clock := (k, t_k); PreStep of every plugin due at k, ascending priority, ties in
 //      world-file order;
-//   2. physics advances by dt;
+//   2. physics advances by dt (real-robot mode: only the clock advances; the run is paced
+//      to the wall clock and an adapter plugin injects the measured state in PreStep);
 //   3. bus clock := (k, t_{k+1}); PostStep of every plugin due at k, same order.
 // A message published by plugin A is seen by plugin B at B's next phase after the
 // publication in this order: a PostStep subscriber sees PreStep messages of the same step

@@ -408,6 +408,11 @@ void PhysicsWorld::step() {
   }
 }
 
+void PhysicsWorld::advance_clock() {
+  ++step_count_;
+  contacts_.clear();
+}
+
 RayHit PhysicsWorld::ray_cast(const Vec3& from, const Vec3& to, BodyId ignore) const {
   struct Callback : btCollisionWorld::ClosestRayResultCallback {
     Callback(const btVector3& f, const btVector3& t, int ig) : ClosestRayResultCallback(f, t), ignore(ig) {}

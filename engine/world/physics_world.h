@@ -82,6 +82,9 @@ class PhysicsWorld {
 
   /// Advances by one time step and refreshes the contact list.
   void step();
+  /// Advances the clock by one time step without physics (real-robot mode): nothing moves
+  /// unless a plugin moves it; the contact list is empty.
+  void advance_clock();
 
   // --- bodies (read) ---
   std::vector<BodyId> body_ids() const;  ///< ascending

@@ -213,12 +213,18 @@ WorldSpec load_world_file(const fs::path& file) {
   const YAML::Node root = load_yaml_file(file.string());
   const Located top{root, file.string(), ""};
   if (!root.IsMap()) top.fail("a world file: a YAML map with keys name, physics, objects, ...");
-  MapReader m(top, {"name", "seed", "duration", "physics", "model_paths", "objects", "robots",
-                    "plugins", "outputs"});
+  MapReader m(top, {"name", "mode", "seed", "duration", "physics", "model_paths", "objects",
+                    "robots", "plugins", "outputs"});
   WorldSpec w;
   w.file = file;
   const fs::path base = file.has_parent_path() ? file.parent_path() : fs::path(".");
   w.name = m.has("name") ? m.at("name").as_string() : file.stem().string();
+  if (m.has("mode")) {
+    const std::string mode = m.at("mode").as_string();
+    if (mode == "simulation") w.mode = RunMode::kSimulation;
+    else if (mode == "real_robot") w.mode = RunMode::kRealRobot;
+    else m.at("mode").fail("simulation or real_robot");
+  }
   if (m.has("seed")) w.seed = m.at("seed").as_uint64();
   if (m.has("physics")) w.physics = parse_physics(m.at("physics"));
   if (m.has("duration")) w.duration = m.at("duration").as_double(0.0, kMaxDuration, "s");

@@ -86,9 +86,14 @@ struct OutputSpec {
   std::filesystem::path dir;  ///< empty: the CLI's --out or out/<world name>
 };
 
+/// simulation: physics steps the world. real_robot: the runner paces to the wall clock and
+/// skips physics; an adapter plugin (e.g. yarp) injects the measured robot state in PreStep.
+enum class RunMode { kSimulation, kRealRobot };
+
 struct WorldSpec {
   std::filesystem::path file;
   std::string name;
+  RunMode mode = RunMode::kSimulation;
   uint64_t seed = 0;
   double duration = 1.0;  ///< s of simulated time
   PhysicsSpec physics;

@@ -21,6 +21,7 @@ struct RunOptions {
   std::string out;
   bool realtime = false;
   bool no_progress = false;
+  bool real_robot = false;
 };
 
 void print_progress(double t, double end, double rtf) {
@@ -37,6 +38,7 @@ int run(const RunOptions& o) {
   world::WorldSpec spec = world::load_world_file(o.world);
   if (o.seed) spec.seed = *o.seed;
   if (o.duration) spec.duration = *o.duration;
+  if (o.real_robot) spec.mode = world::RunMode::kRealRobot;
   std::filesystem::path out = !o.out.empty()           ? std::filesystem::path(o.out)
                               : !spec.outputs.dir.empty() ? spec.outputs.dir
                                                           : std::filesystem::path("out") / spec.name;
@@ -65,6 +67,9 @@ CommandAction setup(CLI::App& app) {
   app.add_option("--out", o->out,
                  "output folder (default: the world's outputs.dir, else out/<world name>)");
   app.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock");
+  app.add_flag("--real-robot", o->real_robot,
+               "real-robot mode: no physics, paced to the wall clock; an adapter plugin (yarp) "
+               "brings the robot's measured state");
   app.add_flag("--no-progress", o->no_progress, "no progress bar (it is shown only on a terminal)");
   app.footer(
       "Writes summary.json (world, seed, steps, sim_time_s, wall_time_s, realtime_factor, "
