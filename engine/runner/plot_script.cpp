@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "engine/core/error.h"
 #include "engine/core/log.h"
 
 extern char** environ;
@@ -24,11 +25,10 @@ fs::path plot_scripts_dir() {
   return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "share/periskin/tools/plot";
 }
 
-bool run_plot_script(const std::string& script, const std::vector<std::string>& args) {
+void run_plot_script_or_throw(const std::string& script, const std::vector<std::string>& args) {
   const fs::path path = plot_scripts_dir() / script;
   if (!fs::exists(path)) {
-    core::log().warn("plot skipped: {} not found (set PERISKIN_TOOLS_DIR)", path.string());
-    return false;
+    throw core::Error("plot script not found: " + path.string() + " (set PERISKIN_TOOLS_DIR)");
   }
   // Debian's interpreter first: python3-matplotlib is installed for it, whatever else
   // (pyenv, venvs) comes first on PATH. PERISKIN_PYTHON overrides.
@@ -41,18 +41,27 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   argv.push_back(nullptr);
   pid_t pid = 0;
   if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    core::log().warn("plot skipped: cannot start python3 for {}", script);
-    return false;
+    throw core::Error("cannot run " + python + " for " + script +
+                      " (install python3-matplotlib or set PERISKIN_PYTHON)");
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    core::log().warn("plot {} failed (exit status {}); is python3-matplotlib installed?", script,
-                     WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    throw core::Error(path.string() + " failed (exit status " +
+                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                      "); is python3-matplotlib installed?");
+  }
+}
+
+bool run_plot_script(const std::string& script, const std::vector<std::string>& args) {
+  try {
+    run_plot_script_or_throw(script, args);
+    return true;
+  } catch (const std::exception& e) {
+    core::log().warn("plot skipped: {}", e.what());
     return false;
   }
-  return true;
 }
 
 }  // namespace periskin::runner

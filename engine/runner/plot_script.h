@@ -15,8 +15,11 @@ namespace periskin::runner {
 std::filesystem::path plot_scripts_dir();
 
 /// Runs `python3 <plot dir>/<script> args...` (no shell; /usr/bin/python3 when present,
-/// $PERISKIN_PYTHON when set). Returns true on exit code 0;
-/// otherwise logs a warning with the script's output.
+/// $PERISKIN_PYTHON when set). Throws core::Error saying what is missing when the script,
+/// python3 or matplotlib fails.
+void run_plot_script_or_throw(const std::string& script, const std::vector<std::string>& args);
+
+/// The same for plots that are extras of a run: returns false and logs a warning instead.
 bool run_plot_script(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace periskin::runner

@@ -7,7 +7,7 @@ add_library(periskin_pps_core STATIC ${pps_core_sources})
 target_link_libraries(periskin_pps_core PUBLIC periskin)
 target_include_directories(periskin_pps_core PUBLIC ${CMAKE_SOURCE_DIR})
 # Where landscape_plot.cpp finds tools/plot/pps_landscape.py (PERISKIN_TOOLS_DIR overrides).
-target_compile_definitions(periskin_pps_core PRIVATE PERISKIN_PPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 set_property(GLOBAL APPEND PROPERTY PERISKIN_CLI_LIBS periskin_pps_core)
 
 if(PERISKIN_BUILD_TESTS)

@@ -1,16 +1,11 @@
 #include "plugins/pps/landscape_plot.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <sstream>
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
+#include "engine/runner/plot_script.h"
 #include "plugins/pps/events_csv.h"
-
-extern char** environ;
 
 namespace periskin::pps {
 
@@ -33,11 +28,6 @@ std::string landscape_grid_csv(const PpsModel& model, int part_index, int taxel_
   return o.str();
 }
 
-std::filesystem::path plot_script_path() {
-  if (const char* env = std::getenv("PERISKIN_TOOLS_DIR")) return std::filesystem::path(env) / "plot/pps_landscape.py";
-  return std::filesystem::path(PERISKIN_PPS_SOURCE_DIR) / "tools/plot/pps_landscape.py";
-}
-
 std::vector<std::filesystem::path> plot_landscape(const PpsModel& model, int part_index,
                                                   int taxel_index, const std::filesystem::path& dir,
                                                   const std::string& title) {
@@ -57,33 +47,15 @@ std::vector<std::filesystem::path> plot_landscape(const PpsModel& model, int par
   p1.taxels[0].histogram = taxel.histogram;
   core::write_file_atomic(bins, histograms_csv(one));
 
-  const fs::path script = plot_script_path();
-  if (!fs::exists(script))
-    throw core::Error("plot script not found: " + script.string() + " (set PERISKIN_TOOLS_DIR)");
-  std::string python = "python3";
-  if (const char* env = std::getenv("PERISKIN_PYTHON")) python = env;
-  else if (fs::exists("/usr/bin/python3")) python = "/usr/bin/python3";
   const fs::path surface = dir / (prefix + "_surface.png");
   const fs::path heatmap = dir / (prefix + "_heatmap.png");
   const std::string t = !title.empty() ? title
                         : part.name == "taxel" ? "taxel " + std::to_string(taxel.id)
                                                : part.name + " taxel " + std::to_string(taxel.id);
-  std::vector<std::string> args = {python,  script.string(), "--grid",     grid.string(), "--bins",
-                                   bins.string(), "--surface", surface.string(), "--heatmap",
-                                   heatmap.string(), "--title", t,
-                                   "--modality", to_string(model.params().modality)};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw core::Error("cannot run " + python + " for " + script.string() +
-                      " (install python3-matplotlib or set PERISKIN_PYTHON)");
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw core::Error(script.string() + " failed (exit " +
-                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                      "); is python3-matplotlib installed? The data is in " + grid.string());
+  runner::run_plot_script_or_throw(
+      "pps_landscape.py", {"--grid", grid.string(), "--bins", bins.string(), "--surface",
+                           surface.string(), "--heatmap", heatmap.string(), "--title", t,
+                           "--modality", to_string(model.params().modality)});
   return {surface, heatmap};
 }
 

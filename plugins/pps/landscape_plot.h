@@ -23,7 +23,6 @@ namespace periskin::pps {
 
 std::string landscape_grid_csv(const PpsModel& model, int part_index, int taxel_index,
                                int d_nodes = 61, int ttc_nodes = 31);
-std::filesystem::path plot_script_path();
 
 /// Writes the CSVs and runs the script; returns the PNG paths. Throws core::Error when
 /// the script fails (the CSVs stay written).
