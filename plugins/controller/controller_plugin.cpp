@@ -41,7 +41,8 @@
 // Topics in:  <topic_prefix>/<part>/activations (msgs::TaxelActivations),
 //             controller/<instance>/behaviour (msgs::ControllerBehaviour).
 // Topics out: controller/<instance>/state (msgs::ControllerState, one per group per tick).
-// Output: <out>/<instance>_state.csv (the state at every tick); summary.json: time active,
+// Output: <out>/<instance>_state.csv (the state at every tick), <out>/<instance>_speed.png
+//   (commanded and achieved speed of P over time); summary.json: time active,
 //   approaches handled, events, workspace stops, home returns, joint ranges (deg, paper
 //   Table 6) and end-effector ranges (m in R, Table 7) per group.
 #include <algorithm>
@@ -59,6 +60,7 @@
 #include "engine/plugin/registry.h"
 #include "engine/robot/point_velocity_control.h"
 #include "engine/robot/sim_robot.h"
+#include "engine/runner/plot_script.h"
 #include "plugins/controller/activation_target.h"
 
 namespace periskin::plugins {
@@ -393,16 +395,22 @@ class ControllerPlugin : public plugin::Plugin {
     std::ostringstream csv;
     csv.precision(9);
     csv << "t,chain,behaviour,mode,part,activation,taxels,px,py,pz,nx,ny,nz,vx,vy,vz,"
-           "vax,vay,vaz,distance_from_home\n";
+           "vax,vay,vaz,distance_from_home,commanded_speed,speed\n";
     for (const auto& row : rows_) {
       const auto& s = row.s;
       csv << row.t << ',' << s.chain << ',' << s.behaviour << ',' << s.mode << ',' << s.part << ','
           << s.activation << ',' << s.taxels;
       for (const Vec3* v : {&s.p_W, &s.n_W, &s.v_W, &s.v_achieved_W})
         csv << ',' << v->x() << ',' << v->y() << ',' << v->z();
-      csv << ',' << s.distance_from_home_m << '\n';
+      csv << ',' << s.distance_from_home_m << ',' << s.v_W.norm() << ',' << s.v_achieved_W.norm() << '\n';
     }
-    core::write_file_atomic(ctx.output_dir() / (prefix_ + "_state.csv"), csv.str());
+    const auto state_csv = ctx.output_dir() / (prefix_ + "_state.csv");
+    core::write_file_atomic(state_csv, csv.str());
+    runner::run_plot_script("plot_timeseries.py",
+                            {state_csv.string(), (ctx.output_dir() / (prefix_ + "_speed.png")).string(),
+                             "--x", "t", "--y", "commanded_speed", "--y", "speed", "--group", "chain",
+                             "--title", "controller: speed of the controlled point", "--xlabel", "t (s)",
+                             "--ylabel", "speed (m/s)"});
   }
 
   nlohmann::json summary() const override {

@@ -50,7 +50,7 @@
 //   the same to the target point; contact: the object touched the part's link (physics
 //   contacts); robot_contact: it touched any link of the robot; speed_mps / measured_speed_mps;
 //   landing_offset_m (landing point to target). <out>/<instance>_distances.csv: t, approach,
-//   distance to the part at 100 Hz.
+//   distance to the part at 100 Hz, and its plot <out>/<instance>_distances.png.
 #include <cmath>
 #include <sstream>
 
@@ -58,6 +58,7 @@
 #include "engine/core/atomic_file.h"
 #include "engine/plugin/registry.h"
 #include "engine/robot/sim_robot.h"
+#include "engine/runner/plot_script.h"
 #include "plugins/stimulus/shape_extent.h"
 
 namespace periskin::plugins {
@@ -268,7 +269,13 @@ class LoomingStimulus : public plugin::Plugin {
     d.precision(8);
     d << "t,approach,distance_m,target_distance_m\n";
     for (const auto& s : samples_) d << s.t << ',' << s.approach << ',' << s.d << ',' << s.d_target << '\n';
-    core::write_file_atomic(ctx.output_dir() / (prefix_ + "_distances.csv"), d.str());
+    const auto distances_csv = ctx.output_dir() / (prefix_ + "_distances.csv");
+    core::write_file_atomic(distances_csv, d.str());
+    runner::run_plot_script("plot_timeseries.py",
+                            {distances_csv.string(), (ctx.output_dir() / (prefix_ + "_distances.png")).string(),
+                             "--x", "t", "--y", "distance_m", "--group", "approach", "--title",
+                             "looming: object distance to " + body_part_, "--xlabel", "t (s)",
+                             "--ylabel", "distance (m)"});
   }
 
   nlohmann::json summary() const override {
