@@ -6,8 +6,9 @@
 // frame F of the touched forearm), solves inverse kinematics over both arms
 // (engine/robot/ik_solver.h) for a touch posture — fingertip on the taxel point, pushed
 // `press_depth` into the surface, finger axis along -n — near the home posture, and for the
-// approach path: the touched arm held at its touch posture, the touching fingertip on the
-// taxel's normal line from `approach_distance` above the taxel down to the touch point. An
+// approach path: the touching fingertip on the taxel's normal line from `approach_distance`
+// above the taxel down to the touch point, the touched arm held at its touch posture (or, where
+// the touching arm alone cannot follow the line within its limits, moving little). An
 // unreachable taxel is a configuration error naming it and the solver's reason.
 // At run time, trial after trial (taxels in order or drawn at random): both arms move from
 // home to the pre-touch posture (minimum-jerk, `move_time_s`), the fingertip descends along
@@ -219,7 +220,16 @@ class DoubleTouchStimulus : public plugin::Plugin {
         pa.points = {{finger_frame_, Vec3::Zero(), taxel_frame_, t.p_F + h * t.n_F}};
         robot::IkOptions oa;
         oa.restarts = 0;
-        const robot::IkResult ra = solver.solve(pa, q, oa);
+        robot::IkResult ra = solver.solve(pa, q, oa);
+        if (!ra.success) {
+          // The touching arm alone is stuck at its limits: let both arms move (the fingertip
+          // still follows the taxel's normal line in F), staying close to the previous sample.
+          robot::IkProblem pb = pa;
+          pb.dofs = dofs_;
+          pb.q_rest = q;
+          pb.posture_weight = 0.1;
+          ra = solver.solve(pb, q, oa);
+        }
         if (!ra.success) {
           std::ostringstream m;
           m << "taxels that can be approached along their normal (taxel " << i << ", "

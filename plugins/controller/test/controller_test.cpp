@@ -305,6 +305,50 @@ TEST(controller, StaysWithinTheWorkspaceSphere) {
   EXPECT_GT(dmax, 0.05) << s.dump();
 }
 
+// Motor equivalence: one controller for the left forearm and the right palm; activations on
+// the right palm move the right arm (the part's frame picks the chain), the left arm stays.
+TEST(controller, AnyPartOfEitherArmDrivesItsOwnChain) {
+  std::string text = world_text("behaviour: reach", "mode: window");
+  text.replace(text.find("parts: [l_forearm]"), std::string("parts: [l_forearm]").size(),
+               "parts: [l_forearm, r_hand]");
+  text.replace(text.find("part: l_forearm, frame: l_forearm_dh_frame, taxels: " + std::string(kTaxels)),
+               std::string("part: l_forearm, frame: l_forearm_dh_frame, taxels: ").size() +
+                   std::string(kTaxels).size(),
+               "part: r_hand, frame: r_hand_dh_frame, taxels: [-0.02, -0.01, 0, -0.02, 0.01, 0, -0.035, 0, 0]");
+  text.replace(text.find("normal: [0, 0, -1]"), std::string("normal: [0, 0, -1]").size(), "normal: [0, 0, 1]");
+  runner::Simulation sim(load(text, "equivalence"), "/tmp/periskin_controller_test/out");
+  auto& w = sim.world();
+  const Vec3 p_F(-0.025, 0, 0);
+  const Vec3 n_W = w.frame_pose("icub", "r_hand_dh_frame").linear() * Vec3::UnitZ();
+  const Vec3 palm0 = w.frame_pose("icub", "r_hand_dh_frame") * p_F;
+  const Vec3 forearm0 = w.frame_pose("icub", "l_forearm_dh_frame") * kP_F;
+  for (int k = 0; k < 800; ++k) sim.step();
+  const Vec3 d = w.frame_pose("icub", "r_hand_dh_frame") * p_F - palm0;
+  EXPECT_GT(d.norm(), 0.03);
+  EXPECT_GT(d.normalized().dot(n_W), 0.85);
+  EXPECT_LT((w.frame_pose("icub", "l_forearm_dh_frame") * kP_F - forearm0).norm(), 1e-3);
+  const auto s = sim.summary()["plugins"]["ctl"]["chains"];
+  EXPECT_TRUE(s.contains("l_forearm")) << s.dump();
+  EXPECT_TRUE(s.contains("r_hand")) << s.dump();
+  EXPECT_EQ(s["r_hand"]["approaches_handled"].get<int>(), 1);
+  EXPECT_EQ(s["l_forearm"]["approaches_handled"].get<int>(), 0);
+  EXPECT_TRUE(s["r_hand"]["joint_ranges"].contains("r_wrist_yaw"));
+  EXPECT_FALSE(s["r_hand"]["joint_ranges"].contains("l_elbow"));
+}
+
+// With the torso among the dofs both arms share joints: one chain group, one command.
+TEST(controller, TorsoJoinsBothArmsIntoOneGroup) {
+  std::string text = world_text("dofs: [arm, torso]", "mode: window");
+  text.replace(text.find("parts: [l_forearm]"), std::string("parts: [l_forearm]").size(),
+               "parts: [l_forearm, r_hand]");
+  runner::Simulation sim(load(text, "torso"), "/tmp/periskin_controller_test/out");
+  for (int k = 0; k < 600; ++k) sim.step();
+  const auto s = sim.summary()["plugins"]["ctl"]["chains"];
+  ASSERT_TRUE(s.contains("l_forearm+r_hand")) << s.dump();
+  EXPECT_TRUE(s["l_forearm+r_hand"]["joint_ranges"].contains("torso_pitch"));
+  EXPECT_GT(s["l_forearm+r_hand"]["time_active_s"].get<double>(), 0.2);
+}
+
 TEST(controller, BadParametersAreNamed) {
   struct Case {
     std::string params, field;
