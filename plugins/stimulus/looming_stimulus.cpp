@@ -19,10 +19,13 @@
 // Phase: PreStep (spawn, move, remove), PostStep (records), Finish (CSV files).
 // Parameters:
 //   robot                string       robot name                                ("icub")
-//   frame                string       body part frame F                       (required)
+//   frame                string       body part frame F        (required unless `targets`)
 //   target               vec3 m       target point on the part's surface, in F ([0,0,0])
 //   normal               vec3         outward surface normal at the target, in F ([0,0,1])
 //   body_part            string       label in the records                 (= frame)
+//   targets              map          several body parts instead of frame/target/normal/
+//                                     body_part: {label: {frame, target, normal}}     ({})
+//   target_order         string       alternate | random (with targets)     ("alternate")
 //   count                int          approaches                       [1, 100000] (10)
 //   start_delay_s        double s     before the first approach                  (0.5)
 //   pause_s              double s     between approaches                         (1.0)
@@ -80,13 +83,18 @@ class LoomingStimulus : public plugin::Plugin {
     using plugin::ParamType;
     plugin::Schema s;
     s.add("robot", ParamType::kString, "robot name").def(std::string("icub"));
-    s.add("frame", ParamType::kString, "body part frame F");
+    s.add("frame", ParamType::kString, "body part frame F (or give `targets`)").def(std::string(""));
     s.add("target", ParamType::kVec3, "target point on the part, in F")
         .unit("m").range(-10, 10).def_node(YAML::Load("[0, 0, 0]"));
     s.add("normal", ParamType::kVec3, "outward surface normal at the target, in F")
         .range(-1e3, 1e3).def_node(YAML::Load("[0, 0, 1]"));
     s.add("body_part", ParamType::kString, "label in the records (default: the frame)")
         .def(std::string(""));
+    s.add("targets", ParamType::kMap,
+          "several body parts: {label: {frame, target, normal}}, presented in turn or at random")
+        .def_node(YAML::Load("{}"));
+    s.add("target_order", ParamType::kString, "alternate or random (with `targets`)")
+        .choices({"alternate", "random"}).def(std::string("alternate"));
     s.add("count", ParamType::kInt, "approaches").range(1, 100000).def(10);
     s.add("start_delay_s", ParamType::kDouble, "before the first approach").unit("s").range(0, 1e6).def(0.5);
     s.add("pause_s", ParamType::kDouble, "between approaches").unit("s").range(0, 1e6).def(1.0);
@@ -117,16 +125,47 @@ class LoomingStimulus : public plugin::Plugin {
     robot_ = P.get_string("robot");
     if (!ctx.world().has_robot(robot_)) P.fail("robot", "the name of a robot in the world");
     const robot::SimRobot& r = ctx.world().robot(robot_);
-    frame_ = P.get_string("frame");
-    if (!r.kinematics().has_frame(frame_)) {
-      P.fail("frame", "a frame of robot '" + robot_ + "' (" + frame_ + " is none)");
+    const world::Located targets = P.get_node("targets");
+    if (targets.node.size() > 0) {
+      if (P.given("frame")) P.fail("frame", "either `frame` or `targets`, not both");
+      for (const auto& kv : targets.node) {
+        const std::string label = kv.first.Scalar();
+        world::MapReader m(targets.child(kv.second, label), {"frame", "target", "normal"});
+        Target t;
+        t.label = label;
+        t.frame = m.get("frame").as_string();
+        if (!r.kinematics().has_frame(t.frame)) {
+          m.get("frame").fail("a frame of robot '" + robot_ + "' (" + t.frame + " is none)");
+        }
+        if (m.has("target")) t.p_FT = m.at("target").as_vec3();
+        if (m.has("normal")) {
+          t.n_F = m.at("normal").as_vec3();
+          if (t.n_F.norm() < 1e-9) m.at("normal").fail("a nonzero direction");
+        }
+        m.finish();
+        t.n_F.normalize();
+        t.body = part_body(ctx.world(), r, t.frame);
+        if (t.body < 0) m.get("frame").fail("a frame on a link with collision geometry");
+        targets_.push_back(t);
+      }
+    } else {
+      Target t;
+      t.frame = P.get_string("frame");
+      if (t.frame.empty()) P.fail("frame", "a body part frame (or `targets`)");
+      if (!r.kinematics().has_frame(t.frame)) {
+        P.fail("frame", "a frame of robot '" + robot_ + "' (" + t.frame + " is none)");
+      }
+      t.p_FT = P.get_vec3("target");
+      t.n_F = P.get_vec3("normal");
+      if (t.n_F.norm() < 1e-9) P.fail("normal", "a nonzero direction");
+      t.n_F.normalize();
+      t.label = P.get_string("body_part");
+      if (t.label.empty()) t.label = t.frame;
+      t.body = part_body(ctx.world(), r, t.frame);
+      if (t.body < 0) P.fail("frame", "a frame on a link with collision geometry");
+      targets_.push_back(t);
     }
-    p_FT_ = P.get_vec3("target");
-    n_F_ = P.get_vec3("normal");
-    if (n_F_.norm() < 1e-9) P.fail("normal", "a nonzero direction");
-    n_F_.normalize();
-    body_part_ = P.get_string("body_part");
-    if (body_part_.empty()) body_part_ = frame_;
+    random_targets_ = P.get_string("target_order") == "random";
     count_ = static_cast<int>(P.get_int("count"));
     start_delay_ = P.get_double("start_delay_s");
     pause_ = P.get_double("pause_s");
@@ -147,12 +186,6 @@ class LoomingStimulus : public plugin::Plugin {
     if (shapes_.empty()) P.fail("shapes", "at least one shape");
     size_ = range(P, "size");
     stimulus_ = P.get_bool("stimulus");
-    // The part's link: the body F is fixed in.
-    const int body = r.kinematics().frame_body(frame_);
-    const std::string link_name = robot_ + "/" + r.model().links[body].name;
-    const auto id = ctx.world().find(link_name);
-    if (!id) P.fail("frame", "a frame on a link with collision geometry (" + link_name + " has none)");
-    part_body_ = *id;
     rng_ = std::make_unique<core::RngStream>(ctx.rng());
     events_ = ctx.bus().advertise<msgs::ObjectEvent>("stimulus/events");
     prefix_ = ctx.instance_name();
@@ -210,12 +243,13 @@ class LoomingStimulus : public plugin::Plugin {
     if (!current_) return;
     const auto& w = ctx.world();
     Approach& a = records_.back();
+    const Target& tg = targets_[a.target];
     const Pose X_WO = w.pose(a.id);
     const Vec3 c = X_WO.translation();
-    const Vec3 p_T = w.frame_pose(robot_, frame_) * p_FT_;
+    const Vec3 p_T = w.frame_pose(robot_, tg.frame) * tg.p_FT;
     const Vec3 to_T = p_T - c;
     const double dT = to_T.norm();
-    const Vec3 u = dT > 1e-12 ? Vec3(to_T / dT) : Vec3(-(w.frame_pose(robot_, frame_).linear() * n_F_));
+    const Vec3 u = dT > 1e-12 ? Vec3(to_T / dT) : Vec3(-(w.frame_pose(robot_, tg.frame).linear() * tg.n_F));
     const double h = shape_extent(a.shape, X_WO.linear(), u);
     const double d_target = std::max(0.0, dT - h);
     double d_surface = d_target;
@@ -225,7 +259,7 @@ class LoomingStimulus : public plugin::Plugin {
     for (const auto& cp : w.contacts()) {
       const world::BodyId other = cp.a == a.id ? cp.b : (cp.b == a.id ? cp.a : -1);
       if (other < 0) continue;
-      if (other == part_body_) touching = true;
+      if (other == tg.body) touching = true;
       if (w.info(other).kind == world::BodyKind::kRobotLink && w.info(other).robot == robot_) touching_robot = true;
     }
     if (touching) {
@@ -259,8 +293,8 @@ class LoomingStimulus : public plugin::Plugin {
            "min_distance_m,min_target_distance_m,t_min,contact,robot_contact,landing_offset_m\n";
     for (size_t i = 0; i < records_.size(); ++i) {
       const auto& a = records_[i];
-      csv << i << ',' << a.name << ',' << world::to_string(a.shape.type) << ',' << body_part_ << ','
-          << a.t_start << ',' << a.speed << ',' << measured_speed(a) << ',' << a.min_distance << ','
+      csv << i << ',' << a.name << ',' << world::to_string(a.shape.type) << ','
+          << targets_[a.target].label << ',' << a.t_start << ',' << a.speed << ',' << measured_speed(a) << ',' << a.min_distance << ','
           << a.min_target_distance << ',' << a.t_min << ',' << (a.contact ? 1 : 0) << ','
           << (a.robot_contact ? 1 : 0) << ',' << a.landing_offset << '\n';
     }
@@ -274,7 +308,7 @@ class LoomingStimulus : public plugin::Plugin {
     runner::run_plot_script("plot_timeseries.py",
                             {distances_csv.string(), (ctx.output_dir() / (prefix_ + "_distances.png")).string(),
                              "--x", "t", "--y", "distance_m", "--group", "approach", "--title",
-                             "looming: object distance to " + body_part_, "--xlabel", "t (s)",
+                             "looming: object distance to the body part", "--xlabel", "t (s)",
                              "--ylabel", "distance (m)"});
   }
 
@@ -283,7 +317,7 @@ class LoomingStimulus : public plugin::Plugin {
     int contacts = 0;
     for (const auto& a : records_) {
       contacts += a.contact ? 1 : 0;
-      list.push_back({{"body_part", body_part_},
+      list.push_back({{"body_part", targets_[a.target].label},
                       {"object", a.name},
                       {"shape", world::to_string(a.shape.type)},
                       {"min_distance_m", a.min_distance},
@@ -304,8 +338,14 @@ class LoomingStimulus : public plugin::Plugin {
 
  private:
   enum class Phase { kApproach, kHold, kRetreat };
+  struct Target {
+    std::string label, frame;
+    Vec3 p_FT = Vec3::Zero(), n_F = Vec3::UnitZ();
+    world::BodyId body = -1;  ///< the link F is fixed in
+  };
   struct Approach {
     std::string name;
+    int target = 0;
     world::BodyId id = -1;
     world::ShapeSpec shape;
     double speed = 0.0;
@@ -320,6 +360,12 @@ class LoomingStimulus : public plugin::Plugin {
     int approach;
     double d, d_target;
   };
+
+  world::BodyId part_body(const world::PhysicsWorld& w, const robot::SimRobot& r,
+                          const std::string& frame) const {
+    const auto id = w.find(robot_ + "/" + r.model().links[r.kinematics().frame_body(frame)].name);
+    return id ? *id : -1;
+  }
 
   static std::vector<double> range(const plugin::Params& P, const std::string& name) {
     const auto v = P.get_doubles(name);
@@ -337,6 +383,9 @@ class LoomingStimulus : public plugin::Plugin {
     core::RngStream& rng = *rng_;
     Approach a;
     a.name = prefix_ + "_" + std::to_string(records_.size());
+    a.target = random_targets_ ? static_cast<int>(rng.below(targets_.size()))
+                               : static_cast<int>(records_.size() % targets_.size());
+    const Target& tg = targets_[a.target];
     a.shape.type = shapes_[rng.below(shapes_.size())];
     const double size = rng.uniform(size_[0], size_[1] + 1e-15);
     a.shape.radius = size;
@@ -344,11 +393,11 @@ class LoomingStimulus : public plugin::Plugin {
     a.shape.length = 2.0 * size;
     a.speed = rng.uniform(speed_[0], speed_[1] + 1e-15);
     // Landing point: target + offset in the tangent plane.
-    const Pose X_WF = w.frame_pose(robot_, frame_);
-    const Vec3 n_W = X_WF.linear() * n_F_;
+    const Pose X_WF = w.frame_pose(robot_, tg.frame);
+    const Vec3 n_W = X_WF.linear() * tg.n_F;
     const Vec3 e1 = orthogonal(n_W), e2 = n_W.cross(e1);
     const double rho = landing_radius_ * std::sqrt(rng.uniform()), phi = 2 * kPi * rng.uniform();
-    const Vec3 landing = X_WF * p_FT_ + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    const Vec3 landing = X_WF * tg.p_FT + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
     a.landing_offset = rho;
     // Start direction: uniform over the cone's solid angle.
     const double cos_t = 1.0 - rng.uniform() * (1.0 - std::cos(cone_));
@@ -386,15 +435,15 @@ class LoomingStimulus : public plugin::Plugin {
     next_start_ = ctx.t() + pause_;
   }
 
-  std::string robot_, frame_, body_part_, prefix_;
-  Vec3 p_FT_ = Vec3::Zero(), n_F_ = Vec3::UnitZ();
+  std::string robot_, prefix_;
+  std::vector<Target> targets_;
+  bool random_targets_ = false;
   int count_ = 10;
   double start_delay_ = 0.5, pause_ = 1.0, cone_ = 0.5, landing_radius_ = 0.02, hold_ = 0.3;
   double stop_distance_ = -0.005;
   std::vector<double> start_distance_, speed_, size_;
   bool retreat_ = true, stimulus_ = true;
   std::vector<world::ShapeType> shapes_;
-  world::BodyId part_body_ = -1;
   std::unique_ptr<core::RngStream> rng_;
   bus::Publisher<msgs::ObjectEvent> events_;
   std::vector<Approach> records_;

@@ -100,11 +100,35 @@ TEST(looming, SameSeedSameApproaches) {
   EXPECT_EQ(a.summary["approaches"].dump(), b.summary["approaches"].dump());
 }
 
+// Several body parts in one instance, presented in turn: the left forearm and the right palm.
+TEST(looming, TargetsArePresentedInTurn) {
+  world::WorldSpec spec = looming_world("count: 2, speed: [0.25, 0.3], start_distance: [0.2, 0.25]", "turns");
+  spec.plugins[0].params.remove("frame");
+  spec.plugins[0].params.remove("target");
+  spec.plugins[0].params.remove("normal");
+  spec.plugins[0].params.remove("body_part");
+  spec.plugins[0].params["targets"] = YAML::Load(
+      "{left_forearm: {frame: l_forearm_dh_frame, target: [0, -0.07, -0.03], normal: [0, 0, -1]},"
+      " right_palm: {frame: r_hand_dh_frame, target: [-0.025, 0, 0], normal: [0, 0, 1]}}");
+  runner::Simulation sim(std::move(spec), "/tmp/periskin_looming_test/out");
+  sim.run(4.0);
+  const auto list = sim.summary()["plugins"]["loom"]["approaches"];
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0]["body_part"], "left_forearm");
+  EXPECT_EQ(list[1]["body_part"], "right_palm");
+  for (const auto& a : list) {
+    EXPECT_TRUE(a["contact"].get<bool>()) << a.dump();
+    EXPECT_TRUE(a["completed"].get<bool>()) << a.dump();
+  }
+}
+
 TEST(looming, BadParametersAreNamed) {
   for (const auto& [params, field] : std::vector<std::pair<std::string, std::string>>{
            {"frame: no_frame", "frame"}, {"speed: [-0.1, 0.2]", "speed"},
            {"speed: [0.3, 0.2]", "speed"}, {"shapes: [octopus]", "shapes"},
-           {"robot: nao", "robot"}, {"normal: [0, 0, 0]", "normal"}}) {
+           {"robot: nao", "robot"}, {"normal: [0, 0, 0]", "normal"},
+           {"targets: {a: {frame: l_hand_dh_frame}}", "frame"},
+           {"targets: {a: {frame: nowhere}}", "frame"}}) {
     world::WorldSpec spec = looming_world("count: 1", "bad");
     const YAML::Node override_node = YAML::Load("{" + params + "}");
     for (const auto& kv : override_node) spec.plugins[0].params[kv.first.Scalar()] = kv.second;
