@@ -182,6 +182,8 @@ TEST(controller, AvoidanceMovesAlongMinusNAndReturnsHome) {
   const Vec3 d = tr.p_W[b] - tr.p_W[a];
   const double speed = d.norm() / (tr.t[b] - tr.t[a]);
   EXPECT_NEAR(speed, 0.10, 0.01) << "speed " << speed;
+  RecordProperty("avoid_speed_mps", std::to_string(speed));
+  RecordProperty("avoid_direction_dot_minus_n0", std::to_string(d.normalized().dot(-n_W)));
   EXPECT_GT(d.normalized().dot(-n_W), 0.85) << "direction " << d.normalized().transpose();
   int checked = 0;
   for (const auto& e : state.take()) {
@@ -202,6 +204,8 @@ TEST(controller, AvoidanceMovesAlongMinusNAndReturnsHome) {
   const Eigen::VectorXd& q_home = tr.q.front();
   EXPECT_LT((tr.q[at(tr, 3.9)] - q_home).cwiseAbs().maxCoeff(), 0.01);
   EXPECT_LT((tr.p_W[at(tr, 3.9)] - tr.p_W.front()).norm(), 3e-3);
+  RecordProperty("home_error_rad", std::to_string((tr.q[at(tr, 3.9)] - q_home).cwiseAbs().maxCoeff()));
+  RecordProperty("home_error_m", std::to_string((tr.p_W[at(tr, 3.9)] - tr.p_W.front()).norm()));
   const auto s = sim.summary()["plugins"]["ctl"];
   EXPECT_EQ(s["approaches_handled"].get<int>(), 1) << s.dump();
   EXPECT_NEAR(s["time_active_s"].get<double>(), 0.8, 0.05) << s.dump();
@@ -219,6 +223,7 @@ TEST(controller, ReachingMovesAlongPlusN) {
   const size_t a = at(tr, 0.35), b = at(tr, 0.85);
   const Vec3 d = tr.p_W[b] - tr.p_W[a];
   EXPECT_NEAR(d.norm() / (tr.t[b] - tr.t[a]), 0.10, 0.01);
+  RecordProperty("reach_speed_mps", std::to_string(d.norm() / (tr.t[b] - tr.t[a])));
   EXPECT_GT(d.normalized().dot(n_W), 0.85);
   // The published state: active, commanded speed 0.1 m/s along +N.
   bool saw_active = false;
@@ -301,6 +306,7 @@ TEST(controller, StaysWithinTheWorkspaceSphere) {
   double dmax = 0.0;
   for (const auto& p : tr.p_W) dmax = std::max(dmax, (p - tr.p_W.front()).norm());
   EXPECT_LT(dmax, 0.2 + 0.01);
+  RecordProperty("max_distance_from_home_m", std::to_string(dmax));
   const auto s = sim.summary()["plugins"]["ctl"]["chains"]["l_forearm"];
   EXPECT_GT(dmax, 0.05) << s.dump();
 }
