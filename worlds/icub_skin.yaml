@@ -1,6 +1,6 @@
 # robots/icub with its whole generated skin (robots/icub/skin/, tools/robots/generate_icub_skin.py:
 # 2028 taxels on both forearms, palms, upper arms and the torso) in the Gazebo home pose, and a
-# ball that falls past the left forearm: proximity on skin/l_forearm/* then contact.
+# ball that falls onto the left forearm: proximity on skin/l_forearm/* then contact.
 name: icub_skin
 seed: 1
 duration: 1.0
@@ -21,7 +21,7 @@ robots:
 objects:
   - name: ball
     sphere: {radius: 0.02}
-    position: [-0.10, -0.16, 0.05]
+    position: [-0.2295, -0.1525, 0.19]   # 13 cm above the left forearm skin (taxel 205)
     mass: 0.05
     stimulus: true
 plugins:

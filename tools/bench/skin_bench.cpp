@@ -9,6 +9,9 @@
 // and for 10-ray cones, at iCub's pitch (6.5 mm, ~5000 taxels) and at a coarser pitch
 // (~2000 taxels, about robots/icub's upper-body skin); and the agreement of the two
 // methods' distances where the baseline's first hit is a stimulus.
+// Also robots/icub's own generated skin (robots/icub/skin/, all 7 parts, 2028 taxels) on the
+// robot in the Gazebo home pose in a PhysicsWorld, 5 stimuli 5-12 cm from its arms, against
+// the same whole-world rayTest (which then also meets the robot's 26 link colliders).
 #ifndef BT_USE_DOUBLE_PRECISION
 #define BT_USE_DOUBLE_PRECISION
 #endif
@@ -18,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/robot/sim_robot.h"
 #include "engine/skin/proximity_sensor.h"
 #include "engine/skin/taxel_frame.h"
 #include "engine/world/physics_world.h"
@@ -85,6 +89,8 @@ struct Scene {
   std::vector<Link> links;
   std::vector<world::BodyId> link_ids;
   std::vector<skin::SkinLayout> layouts;
+  std::vector<Pose> X_WP;                 ///< per part: its frame in W
+  std::vector<world::BodyId> part_body;   ///< per part: the body it sits on
   ~Scene() {
     for (auto& o : objects) world->bullet_world().removeCollisionObject(o.get());
     world.reset();
@@ -164,6 +170,57 @@ std::unique_ptr<Scene> make_scene(double pitch, bool hull_links) {
   auto e = object("big_ball", world::ShapeType::kSphere, make_pose(Vec3(0.3, 0, 0.9)), true);
   e.shape.radius = 0.05;
   for (const auto& o : {a, b, c, d, e}) s.world->add_object(o);
+  for (size_t p = 0; p < s.links.size(); ++p) {
+    s.X_WP.push_back(s.links[p].X_WL);
+    s.part_body.push_back(s.link_ids[p]);
+  }
+  return sp;
+}
+
+// robots/icub in the Gazebo home pose with its generated skin, and 5 stimuli placed along
+// taxel normals 5-12 cm from the forearms, an upper arm and a palm.
+std::unique_ptr<Scene> make_icub_scene() {
+  const std::filesystem::path src = PERISKIN_SOURCE_DIR;
+  auto sp = std::make_unique<Scene>();
+  Scene& s = *sp;
+  s.world = std::make_unique<world::PhysicsWorld>(world::PhysicsSpec{});
+  world::RobotSpec r;
+  r.name = "icub";
+  r.urdf = src / "robots/icub/icub.urdf";
+  r.initial_joints = {{"l_shoulder_pitch", -0.5236}, {"l_shoulder_roll", 0.5236}, {"l_elbow", 0.7854},
+                      {"r_shoulder_pitch", -0.5236}, {"r_shoulder_roll", 0.5236}, {"r_elbow", 0.7854}};
+  const auto& kin = s.world->add_robot(r).kinematics();
+  const auto& model = s.world->robot("icub").model();
+  for (const auto& [file, frame] : std::vector<std::pair<std::string, std::string>>{
+           {"left_forearm", "l_forearm_dh_frame"}, {"right_forearm", "r_forearm_dh_frame"},
+           {"left_hand", "l_hand_dh_frame"},       {"right_hand", "r_hand_dh_frame"},
+           {"left_upper_arm", "l_upper_arm"},      {"right_upper_arm", "r_upper_arm"},
+           {"torso", "chest"}}) {
+    s.layouts.push_back(skin::load_skin_layout(src / "robots/icub/skin" / (file + ".txt")));
+    const auto body = *s.world->find("icub/" + model.links[static_cast<size_t>(kin.frame_body(frame))].name);
+    s.part_body.push_back(body);
+    s.X_WP.push_back(s.world->pose(body) * kin.frame_in_body(frame));
+    s.links.push_back({file, 0, 0, s.X_WP.back()});
+  }
+  s.link_ids = s.part_body;
+  // A stimulus centred `gap` beyond taxel `id` of part `p` along its normal.
+  auto along = [&](size_t p, int id, double gap) {
+    const auto& t = s.layouts[p].taxels()[static_cast<size_t>(s.layouts[p].index_of(id))];
+    return make_pose(s.X_WP[p] * t.p_PT + gap * (s.X_WP[p].linear() * t.n_P), rotation_from_rpy(Vec3(0.3, 0.2, 0.1)));
+  };
+  auto a = object("ball", world::ShapeType::kSphere, along(0, 12 * 10 + 3, 0.03 + 0.08), true);
+  a.shape.radius = 0.03;
+  auto b = object("cube", world::ShapeType::kBox, along(4, 12 * 20 + 3, 0.025 + 0.1), true);
+  b.shape.size = Vec3(0.05, 0.05, 0.05);
+  auto c = object("can", world::ShapeType::kCylinder, along(1, 12 * 13 + 3, 0.02 + 0.06), true);
+  c.shape.radius = 0.02;
+  c.shape.length = 0.1;
+  auto d = object("finger", world::ShapeType::kCapsule, along(3, 100, 0.01 + 0.05), true);
+  d.shape.radius = 0.01;
+  d.shape.length = 0.05;
+  auto e = object("big_ball", world::ShapeType::kSphere, along(5, 12 * 22 + 3, 0.05 + 0.12), true);
+  e.shape.radius = 0.05;
+  for (const auto& o : {a, b, c, d, e}) s.world->add_object(o);
   return sp;
 }
 
@@ -228,7 +285,7 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
   auto update = [&] {
     skin::collect_stimuli(w, s.link_ids, stimuli);
     for (size_t p = 0; p < sensors.size(); ++p) {
-      sensors[p].sense(s.links[p].X_WL, Vec3::Zero(), Vec3::Zero(), stimuli, results[p]);
+      sensors[p].sense(s.X_WP[p], Vec3::Zero(), Vec3::Zero(), stimuli, results[p]);
     }
   };
   update();  // warm
@@ -242,10 +299,10 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
       nearest_body[p].assign(s.layouts[p].taxels().size(), -1);
       for (size_t i = 0; i < s.layouts[p].taxels().size(); ++i) {
         const auto& t = s.layouts[p].taxels()[i];
-        const Pose X_WT = s.links[p].X_WL * skin::taxel_pose(t.p_PT, t.n_P);
+        const Pose X_WT = s.X_WP[p] * skin::taxel_pose(t.p_PT, t.n_P);
         for (const auto& d : dirs_T) {
           const Vec3 from = X_WT.translation();
-          const auto h = w.ray_cast(from, from + o.rf.range * (X_WT.linear() * d), s.link_ids[p]);
+          const auto h = w.ray_cast(from, from + o.rf.range * (X_WT.linear() * d), s.part_body[p]);
           if (h.hit && h.distance < nearest[p][i]) {
             nearest[p][i] = h.distance;
             nearest_body[p][i] = h.body;
@@ -285,7 +342,7 @@ nlohmann::json run_case(const Scene& s, int rays, bool states, int repeats, int 
       if (diff > 1e-4) {
         // Disagreement: ray-march the taxel's rays against the stimuli.
         const auto& t = s.layouts[p].taxels()[i];
-        const Pose X_WT = s.links[p].X_WL * skin::taxel_pose(t.p_PT, t.n_P);
+        const Pose X_WT = s.X_WP[p] * skin::taxel_pose(t.p_PT, t.n_P);
         double truth = std::numeric_limits<double>::infinity();
         for (const auto& d : dirs_T) truth = std::min(truth, march(stimuli, X_WT.translation(), X_WT.linear() * d, o.rf.range));
         const double ours_d = it == results[p].hits.end() ? std::numeric_limits<double>::infinity() : it->distance;
@@ -347,12 +404,17 @@ nlohmann::json skin_bench(const BenchOptions& opt) {
   // The same with primitive link colliders: Bullet's cheapest case, for reference.
   const auto fine_primitive = make_scene(0.0065, false);
   j["pitch_6.5mm_1ray_primitive_links"] = run_case(*fine_primitive, 1, true, repeats, base_repeats);
+  // robots/icub's own default upper-body skin on the robot.
+  const auto icub = make_icub_scene();
+  j["icub_skin_1ray"] = run_case(*icub, 1, true, repeats, base_repeats);
+  j["icub_skin_1ray_no_states"] = run_case(*icub, 1, false, repeats, base_repeats);
+  j["icub_skin_10rays"] = run_case(*icub, 10, true, repeats, std::max(1, base_repeats / 2));
   j["link_colliders"] = "convex hulls (64-sided prisms of 128 vertices, box hull) unless *_primitive_links";
   j["goal"] = "under 150 us per update and more than 100x faster than the baseline (1 ray, 4000+ taxels)";
   return j;
 }
 
-PERISKIN_BENCH("skin", "skin update (4 arm parts, ~5000 taxels, 5 stimuli) vs a Bullet rayTest per ray", skin_bench);
+PERISKIN_BENCH("skin", "skin update (4 arm parts, ~5000 taxels; robots/icub's 2028-taxel skin; 5 stimuli) vs a Bullet rayTest per ray", skin_bench);
 
 }  // namespace
 }  // namespace periskin::bench
