@@ -1,6 +1,7 @@
 # robots/icub with its whole generated skin (robots/icub/skin/, tools/robots/generate_icub_skin.py:
 # 2028 taxels on both forearms, palms, upper arms and the torso) in the Gazebo home pose, and a
-# ball that falls onto the left forearm: proximity on skin/l_forearm/* then contact.
+# ball thrown at the left forearm (aimed to meet taxel 205 along its normal after 0.1 s):
+# proximity on skin/l_forearm/proximity, then touch on skin/l_forearm/{pressure,contacts}.
 name: icub_skin
 seed: 1
 duration: 1.0
@@ -21,7 +22,8 @@ robots:
 objects:
   - name: ball
     sphere: {radius: 0.02}
-    position: [-0.2295, -0.1525, 0.19]   # 13 cm above the left forearm skin (taxel 205)
+    position: [-0.2587, -0.0647, 0.0922]   # 10 cm out along taxel 205's normal
+    velocity: [0.295, -0.887, 0.1355]       # 1 m/s along -normal, plus g T/2 up
     mass: 0.05
     stimulus: true
 plugins:

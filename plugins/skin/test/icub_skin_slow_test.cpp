@@ -131,3 +131,29 @@ TEST(skin_icub, SphereApproachesThenPressesTheForearm) {
 
 }  // namespace
 }  // namespace periskin
+
+namespace periskin {
+namespace {
+
+// worlds/icub_skin.yaml: the whole generated skin (7 parts, 2028 taxels) loads on the robot;
+// the thrown ball is seen by the left forearm before it touches it there, at about 0.1 s.
+TEST(skin_icub, WholeSkinWorldSeesThenFeelsTheBall) {
+  const auto dir = std::filesystem::temp_directory_path() / "periskin_skin_icub_world";
+  const auto spec = world::load_world_file(test::source_dir() / "worlds/icub_skin.yaml");
+  runner::Simulation sim(spec, dir);
+  for (int k = 0; k < 300; ++k) sim.step();
+  const auto parts = sim.summary()["plugins"]["skin"]["parts"];
+  int taxels = 0;
+  for (const auto& [name, p] : parts.items()) taxels += p["taxels"].get<int>();
+  EXPECT_EQ(parts.size(), 7u);
+  EXPECT_EQ(taxels, 2028);
+  const auto& f = parts["l_forearm"];
+  EXPECT_GE(f["first_proximity_t"].get<double>(), 0.0);
+  EXPECT_LT(f["first_proximity_t"].get<double>(), f["first_contact_t"].get<double>());
+  EXPECT_NEAR(f["first_contact_t"].get<double>(), 0.1, 0.025);
+  EXPECT_GE(f["contact_events"].get<int>(), 1);
+  for (const char* other : {"r_forearm", "r_hand", "r_upper_arm"}) EXPECT_LT(parts[other]["first_contact_t"].get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace periskin
