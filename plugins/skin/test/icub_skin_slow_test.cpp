@@ -2,11 +2,13 @@
 // sphere approaches the left forearm along a taxel's normal — that taxel sees it at the true
 // distance (within 1 mm) at every skin update — then presses onto the skin: pressure rises
 // on the taxels under it and only there (no other part), and one contact event is centred
-// within one taxel pitch (6.5 mm) of the pressed point. The arm holds its pose with its joint
+// within one taxel pitch (6.5 mm) of the pressed point; the same for a dynamic ball resting
+// on a taxel (gravity along its -normal); and worlds/icub_skin.yaml runs. The arm holds its pose with its joint
 // motors (a fully locked chain would be static, and Bullet does not collide kinematic with static).
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "engine/bus/msgs/skin_contacts.h"
 #include "engine/bus/msgs/skin_pressure.h"
@@ -26,18 +28,21 @@ constexpr double kSpeed = 0.2;     // approach speed, m/s
 constexpr double kStart = 0.15;    // start gap between ball and taxel, m
 constexpr double kDepth = 0.0001;  // press depth, m
 
-std::filesystem::path write_world() {
+// The robot with the left-arm skin parts and a ball: kinematic, or dynamic (mass 0.1 kg) at
+// `ball_at` under `gravity`.
+std::filesystem::path write_world(const std::string& ball = "    motion: kinematic\n",
+                                  const std::string& gravity = "[0, 0, -9.81]") {
   const auto dir = std::filesystem::temp_directory_path() / "periskin_skin_icub";
   std::filesystem::create_directories(dir);
   const auto src = test::source_dir();
   std::ofstream(dir / "w.yaml")
-      << "duration: 1.0\nphysics: {time_step: 0.001, substeps: 2}\n"
+      << "duration: 1.0\nphysics: {time_step: 0.001, substeps: 2, gravity: " << gravity << "}\n"
       << "robots:\n  - name: icub\n    urdf: " << (src / "robots/icub/icub.urdf").string() << "\n"
       << "    control: motor\n"
       << "    initial_joints: {l_shoulder_pitch: -0.5236, l_shoulder_roll: 0.5236, l_elbow: 1.2}\n"
       << "    locked_joints: [torso_pitch, torso_roll, torso_yaw]\n"
-      << "objects:\n  - name: ball\n    sphere: {radius: " << kRadius << "}\n    position: [1, 1, 1]\n"
-      << "    motion: kinematic\n    stimulus: true\n"
+      << "objects:\n  - name: ball\n    sphere: {radius: " << kRadius << "}\n" << ball
+      << "    stimulus: true\n"
       << "plugins:\n  - type: skin\n    params:\n      parts:\n"
       << "        l_forearm: {layout: " << (src / "robots/icub/skin/left_forearm.txt").string()
       << ", frame: icub/l_forearm_dh_frame}\n"
@@ -53,6 +58,7 @@ TEST(skin_icub, SphereApproachesThenPressesTheForearm) {
   runner::Simulation sim(world::load_world_file(dir / "w.yaml"), dir);
   auto& world = sim.world();
   const auto ball = *world.find("ball");
+  world.set_pose(ball, make_pose(Vec3(1, 1, 1)));
   const auto& kin = world.robot("icub").kinematics();
   const Pose X_WP = world.pose(*world.find("icub/l_forearm")) * kin.frame_in_body("l_forearm_dh_frame");
   // The module centre taxel whose normal points most upward: the ball comes from above.
@@ -127,6 +133,60 @@ TEST(skin_icub, SphereApproachesThenPressesTheForearm) {
   EXPECT_GE(seen, 30);  // 0.75 s of approach at 50 Hz
   EXPECT_GE(pressed_updates, 4);
   std::printf("approach: %d updates, worst |distance - truth| %.3g m\n", seen, worst);
+}
+
+// A dynamic 0.1 kg ball resting on a forearm taxel under gravity along that taxel's −normal:
+// ~0.98 N, pressure on the taxels under it only, one contact event at the point.
+TEST(skin_icub, RestingBallPressesTheForearmSkin) {
+  Vec3 p_W, n_W;
+  int target = -1;
+  {
+    const auto dir = write_world();
+    runner::Simulation sim(world::load_world_file(dir / "w.yaml"), dir);
+    const auto& w = sim.world();
+    const Pose X_WP = w.pose(*w.find("icub/l_forearm")) * w.robot("icub").kinematics().frame_in_body("l_forearm_dh_frame");
+    const auto layout = skin::load_skin_layout(test::source_dir() / "robots/icub/skin/left_forearm.txt");
+    const auto& t = layout.taxels()[static_cast<size_t>(layout.index_of(12 * 10 + 3))];  // a middle module
+    p_W = X_WP * t.p_PT;
+    n_W = X_WP.linear() * t.n_P;
+    target = t.id;
+  }
+  std::ostringstream ball, g;
+  const Vec3 c = p_W + n_W * (kRadius + 0.0002), gv = -9.81 * n_W;
+  ball.precision(17);
+  g.precision(17);
+  ball << "    position: [" << c.x() << ", " << c.y() << ", " << c.z() << "]\n    mass: 0.1\n";
+  g << "[" << gv.x() << ", " << gv.y() << ", " << gv.z() << "]";
+  const auto dir = write_world(ball.str(), g.str());
+  runner::Simulation sim(world::load_world_file(dir / "w.yaml"), dir);
+  const auto layout = skin::load_skin_layout(test::source_dir() / "robots/icub/skin/left_forearm.txt");
+  auto pres = sim.bus().subscribe<msgs::SkinPressure>("skin/l_forearm/pressure");
+  auto cont = sim.bus().subscribe<msgs::SkinContacts>("skin/l_forearm/contacts");
+  auto pres_arm = sim.bus().subscribe<msgs::SkinPressure>("skin/l_upper_arm/pressure");
+  int checked = 0;
+  for (int k = 0; k < 400; ++k) {
+    sim.step();
+    auto pr = pres.take_latest();
+    auto co = cont.take_latest();
+    auto pa = pres_arm.take_latest();
+    if (!pr || sim.world().time() < 0.2) continue;
+    auto& w = sim.world();
+    const Pose X_WP = w.pose(*w.find("icub/l_forearm")) * w.robot("icub").kinematics().frame_in_body("l_forearm_dh_frame");
+    const Vec3 p_now = X_WP * layout.taxels()[static_cast<size_t>(layout.index_of(target))].p_PT;
+    ASSERT_EQ(co->contacts.size(), 1u) << "t " << w.time();
+    const auto& e = co->contacts[0];
+    EXPECT_LT((e.cop_W - p_now).norm(), kPitch);
+    EXPECT_NEAR(e.force, 0.981, 0.1);
+    EXPECT_GT(pr->values[static_cast<size_t>(target)], 7.0);
+    for (const auto& t : layout.taxels()) {
+      if (pr->values[static_cast<size_t>(t.id)] > 0) EXPECT_LT((X_WP * t.p_PT - p_now).norm(), 0.012) << t.id;
+    }
+    for (double v : pa->values) EXPECT_EQ(v, 0.0);
+    if (++checked == 1 || k == 399)
+      std::printf("resting ball, t %.3f: centre taxel %d reads %.0f, cop %.2f mm from it, force %.3f N\n", w.time(),
+                  target, pr->values[static_cast<size_t>(target)], 1e3 * (e.cop_W - p_now).norm(), e.force);
+  }
+  EXPECT_GE(checked, 8);
 }
 
 }  // namespace
