@@ -3,8 +3,9 @@
 // distance (within 1 mm) at every skin update — then presses onto the skin: pressure rises
 // on the taxels under it and only there (no other part), and one contact event is centred
 // within one taxel pitch (6.5 mm) of the pressed point; the same for a dynamic ball resting
-// on a taxel (gravity along its -normal); and worlds/icub_skin.yaml runs. The arm holds its pose with its joint
-// motors (a fully locked chain would be static, and Bullet does not collide kinematic with static).
+// on a taxel (gravity along its -normal); and worlds/icub_skin.yaml runs. The arm holds its
+// pose with its joint motors (a fully locked chain would be static, and Bullet does not
+// collide kinematic with static bodies).
 #include <gtest/gtest.h>
 
 #include <fstream>
