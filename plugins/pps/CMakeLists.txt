@@ -29,3 +29,19 @@ if(PERISKIN_BUILD_TESTS)
   add_test(NAME pps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_test.sh $<TARGET_FILE:periskin_cli>)
   set_tests_properties(pps.cli PROPERTIES LABELS "unit" TIMEOUT 120)
 endif()
+
+# The engine-facing learner plugin (plugin/; README.md "The learner plugin"): consumes the
+# skin's bus messages only. Its tests run worlds: plugin/test/*_test.cpp -> pps_plugin_test
+# (label integration), *_slow_test.cpp -> pps_plugin_slow_test (label slow).
+periskin_add_plugin(NAME pps SOURCES plugin/pps_plugin.cpp plugin/pps_message_types.cpp LIBS periskin_pps_core)
+file(GLOB pps_plugin_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/test/*_test.cpp)
+file(GLOB pps_plugin_slow_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/test/*_slow_test.cpp)
+if(pps_plugin_slow_tests)
+  list(REMOVE_ITEM pps_plugin_tests ${pps_plugin_slow_tests})
+endif()
+if(pps_plugin_tests)
+  periskin_add_gtest(NAME pps_plugin_test SOURCES ${pps_plugin_tests} LIBS periskin periskin_pps_core LABELS integration)
+endif()
+if(pps_plugin_slow_tests)
+  periskin_add_gtest(NAME pps_plugin_slow_test SOURCES ${pps_plugin_slow_tests} LIBS periskin periskin_pps_core LABELS slow)
+endif()

@@ -1,1 +1,1 @@
-periskin_add_plugin(NAME stimulus SOURCES drop_stimulus.cpp)
+periskin_add_plugin(NAME stimulus SOURCES drop_stimulus.cpp shower_stimulus.cpp approach_recede_stimulus.cpp)
