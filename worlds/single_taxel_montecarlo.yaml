@@ -13,7 +13,7 @@
 # (plugins/pps/README.md, "Single-taxel Monte Carlo"); the paper's text in comments.
 name: single_taxel_montecarlo
 seed: 1
-duration: 2400.0          # 500 throws of ~4.6 s each (the shower stops after `count`)
+duration: 2500.0          # 500 throws of ~4.7 s each end by ~2370 s (seed 1); the shower stops after `count`
 physics:
   time_step: 0.01
   substeps: 1

@@ -22,7 +22,7 @@
 // Topics in: the activation_topics. Topics out: stimulus/events (msgs::ObjectEvent:
 //   "turned" at the closest point).
 // Output: <out>/<instance>_timeline.csv (t,series,value: series "distance_m" and one per
-//   topic) and its plot <out>/<instance>_timeline.png.
+//   topic; from 1 s before start_time_s on) and its plot <out>/<instance>_timeline.png.
 #include <cmath>
 #include <sstream>
 
@@ -101,6 +101,10 @@ class ApproachRecedeStimulus : public plugin::Plugin {
 
   void post_step(plugin::PostStepContext& ctx) override {
     const double t = ctx.t();
+    if (t < t0_ - kLeadS) {  // recorded from shortly before the approach on
+      for (auto& s : subs_) s.sub.take();
+      return;
+    }
     const double d = (ctx.world().pose(body_).translation() - target_W_).norm();
     csv_ << t << ",distance_m," << d << '\n';
     for (auto& s : subs_) {
@@ -136,6 +140,7 @@ class ApproachRecedeStimulus : public plugin::Plugin {
     return d0_;
   }
 
+  static constexpr double kLeadS = 1.0;
   struct Watched {
     std::string topic;
     bus::Subscription<msgs::TaxelActivations> sub;

@@ -159,12 +159,14 @@ class PpsPlugin : public plugin::Plugin {
       const world::Located at = parts.child(it->second, name);
       if (name.empty() || name.find('/') != std::string::npos) at.fail("a skin part name without '/'");
       if (!at.node.IsMap()) at.fail("a map {layout, frame, position, rpy}");
+      check_skin_has_part(ctx, name, at);
       world::MapReader r(at, std::vector<std::string>(std::begin(kPartKeys), std::end(kPartKeys)));
       r.finish();
       configure_part(ctx, name, r, at, base);
     }
     learner_ = std::make_unique<pps::PpsLearner>(model_, lp_);
     model_.update_caches();
+    initial_model_ = model_;
     command_sub_ = ctx.bus().subscribe<msgs::PpsCommand>(prefix_ + "/command");
 
     // Taxels to plot: checked now, drawn at finish.
@@ -182,6 +184,18 @@ class PpsPlugin : public plugin::Plugin {
         P.fail("plot_taxels", "'<part>/<representative id>' of a configured part ('" + s + "' is not)");
       }
       plots_.push_back({pi, model_.parts()[pi].index_of(static_cast<int>(id))});
+    }
+  }
+
+  // A simulation reset: back to the initial model (file or empty), buffers and contact state
+  // cleared, learning as configured.
+  void reset(plugin::ResetContext&) override {
+    model_ = initial_model_;
+    learner_->clear_buffers();
+    learner_->set_learning_enabled(lp_.learning_enabled);
+    for (auto& p : parts_) {
+      p.in_contact = false;
+      std::fill(p.activation.begin(), p.activation.end(), 0.0);
     }
   }
 
@@ -312,6 +326,28 @@ class PpsPlugin : public plugin::Plugin {
 
   bool configured(const std::string& part) const {
     return std::any_of(parts_.begin(), parts_.end(), [&](const Part& p) { return p.name == part; });
+  }
+
+  // With skin plugin blocks in the world, the part must be one of theirs (the learner
+  // would otherwise wait for topics nobody publishes). Without (a replay), no check.
+  static void check_skin_has_part(plugin::ConfigureContext& ctx, const std::string& name, const world::Located& at) {
+    std::vector<std::string> known;
+    bool any_skin = false;
+    for (const auto& ps : ctx.world_spec().plugins) {
+      if (ps.type != "skin") continue;
+      any_skin = true;
+      const YAML::Node parts = ps.params ? ps.params["parts"] : YAML::Node();
+      if (!parts || !parts.IsMap()) continue;
+      for (auto it = parts.begin(); it != parts.end(); ++it) {
+        const std::string k = it->first.as<std::string>();
+        if (k == name) return;
+        known.push_back(k);
+      }
+    }
+    if (!any_skin) return;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    at.fail("a part of the world's skin plugin (its parts: " + list + ")");
   }
 
   void configure_part(plugin::ConfigureContext& ctx, const std::string& name, world::MapReader& r,
@@ -517,7 +553,7 @@ class PpsPlugin : public plugin::Plugin {
   }
 
   std::string instance_;
-  pps::PpsModel model_;
+  pps::PpsModel model_, initial_model_;
   std::string model_source_;
   pps::LearnerParams lp_;
   pps::GeometryParams geometry_;

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
+#include <unistd.h>
 #include <set>
 
 #include "engine/bus/msgs/pps_aggregate.h"
@@ -21,10 +23,23 @@
 namespace periskin {
 namespace {
 
+// The output folders of the running test, removed after it when it passed.
+std::vector<std::filesystem::path> g_dirs;
+
+class pps_plugin : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    if (!HasFailure())
+      for (const auto& d : g_dirs) std::filesystem::remove_all(d);
+    g_dirs.clear();
+  }
+};
+
 std::filesystem::path out_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("periskin_pps_plugin_" + name);
+  auto d = std::filesystem::temp_directory_path() / ("periskin_pps_plugin_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  g_dirs.push_back(d);
   return d;
 }
 
@@ -89,7 +104,7 @@ uint64_t total(const pps::PpsModel& m, bool positive) {
   return n;
 }
 
-TEST(pps_plugin, LearnsPositivesOnTouchedAndNegativesOnOthers) {
+TEST_F(pps_plugin, LearnsPositivesOnTouchedAndNegativesOnOthers) {
   const auto dir = out_dir("learn");
   const RunResult r = run_world(write_world(dir, 3, ""), dir);
   ASSERT_EQ(r.events.size(), 3u) << r.summary.dump(1);
@@ -137,7 +152,7 @@ TEST(pps_plugin, LearnsPositivesOnTouchedAndNegativesOnOthers) {
   EXPECT_TRUE(active);
 }
 
-TEST(pps_plugin, LearningOffChangesNoCount) {
+TEST_F(pps_plugin, LearningOffChangesNoCount) {
   const auto dir = out_dir("off");
   const RunResult r = run_world(write_world(dir, 2, "      learning: false\n"), dir);
   EXPECT_TRUE(r.events.empty());
@@ -154,7 +169,7 @@ TEST(pps_plugin, LearningOffChangesNoCount) {
   EXPECT_EQ(d.events.size(), 1u);
 }
 
-TEST(pps_plugin, SavedModelReloadsAndSeedsANewRun) {
+TEST_F(pps_plugin, SavedModelReloadsAndSeedsANewRun) {
   const auto dir = out_dir("save");
   run_world(write_world(dir, 2, ""), dir);
   const pps::PpsModel first = pps::load_model(dir / "pps_model.json");
@@ -191,12 +206,11 @@ void expect_error(const std::filesystem::path& world, const std::string& what) {
   } catch (const core::InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(what), std::string::npos) << msg;
-    std::cout << "error: " << msg << "\n";
     EXPECT_NE(msg.find("world.yaml:"), std::string::npos) << msg;  // located
   }
 }
 
-TEST(pps_plugin, BadParametersAreLocatedErrors) {
+TEST_F(pps_plugin, BadParametersAreLocatedErrors) {
   const auto dir = out_dir("bad");
   // A model file without the configured part.
   {
@@ -211,6 +225,19 @@ TEST(pps_plugin, BadParametersAreLocatedErrors) {
     expect_error(write_world(dir, 1, "      model: " + (dir / "broken.json").string() + "\n"), "model");
   }
   expect_error(write_world(dir, 1, "      model: " + (dir / "missing.json").string() + "\n"), "existing model file");
+  // A part the skin does not have.
+  {
+    std::string text;
+    {
+      std::ifstream in(write_world(dir, 1, ""));
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const auto last = text.rfind("        mc: {layout");
+    ASSERT_NE(last, std::string::npos);
+    text.replace(last, 10, "        arm");
+    std::ofstream(dir / "world.yaml") << text;
+    expect_error(dir / "world.yaml", "a part of the world's skin plugin (its parts: mc)");
+  }
   // An unknown part in plot_taxels, an unknown representative, an unknown key.
   expect_error(write_world(dir, 1, "      plot_taxels: [\"arm/0\"]\n"), "plot_taxels");
   expect_error(write_world(dir, 1, "      plot_taxels: [\"7\"]\n"), "plot_taxels");

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <unistd.h>
 #include <map>
 #include <sstream>
 
@@ -20,7 +21,7 @@ namespace periskin {
 namespace {
 
 std::filesystem::path out_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("periskin_pps_world_" + name);
+  auto d = std::filesystem::temp_directory_path() / ("periskin_pps_world_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
@@ -64,6 +65,7 @@ TEST(pps_worlds, SingleTaxelMonteCarloCrossingsAndWidths) {
     EXPECT_TRUE(std::filesystem::exists(out / "pps_offset_landscapes" / "mc_0_heatmap.png"));
   }
   EXPECT_LT(wall, 60.0);
+  if (!HasFailure()) std::filesystem::remove_all(out);
 }
 
 TEST(pps_worlds, DistanceOnlyStaysActiveWhileTtcGoesSilent) {
@@ -117,6 +119,7 @@ TEST(pps_worlds, DistanceOnlyStaysActiveWhileTtcGoesSilent) {
   EXPECT_GE(recede_1d, recede_samples - 2);   // 1D: active until it leaves the field
   EXPECT_EQ(outside_1d, 0);                   // and silent outside it
   EXPECT_LT(wall, 60.0);
+  if (!HasFailure()) std::filesystem::remove_all(out);
 }
 
 }  // namespace
