@@ -475,6 +475,15 @@ void SimRobot::set_velocity_target(int dof, double v) {
   impl_->configure_motor(d);
 }
 
+Eigen::VectorXd SimRobot::velocity_targets() const {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) {
+    const Impl::Dof& d = impl_->dofs[i];
+    if (!d.locked && d.velocity_mode) v[i] = d.v_target;
+  }
+  return v;
+}
+
 void SimRobot::set_position_targets(const Eigen::VectorXd& q) {
   impl_->kin.clamp_to_limits(q);  // checks the size
   for (int i = 0; i < num_dofs(); ++i) {

@@ -109,6 +109,9 @@ class SimRobot {
   /// PD gains of one joint (PD mode).
   void set_pd_gains(int dof, double kp, double kd);
   std::pair<double, double> pd_gains(int dof) const;
+  /// The velocity target of every dof (0 for dofs in position mode or locked), in dof
+  /// order: what the controllers commanded (read by the YARP adapter in real-robot mode).
+  Eigen::VectorXd velocity_targets() const;
   /// Teleports the joints (velocities zero) and makes the positions the targets.
   void reset_joint_positions(const Eigen::VectorXd& q);
 

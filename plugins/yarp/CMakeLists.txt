@@ -1,11 +1,15 @@
 # plugins/yarp: the clean-room YARP wire-protocol library (periskin_yarp_wire), its tests
-# and fuzz targets. The simulator-side adapter plugin will live beside it.
+# and fuzz targets, and the adapter plugin `yarp` (adapter/).
 
 file(GLOB periskin_yarp_wire_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp)
 add_library(periskin_yarp_wire STATIC ${periskin_yarp_wire_sources})
 set_target_properties(periskin_yarp_wire PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(periskin_yarp_wire PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(periskin_yarp_wire PUBLIC periskin Threads::Threads)
+
+# The adapter plugin (simulator as robot, real-robot mode).
+file(GLOB periskin_yarp_adapter_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/adapter/*.cpp)
+periskin_add_plugin(NAME yarp SOURCES ${periskin_yarp_adapter_sources} LIBS periskin_yarp_wire)
 
 # The CLI's `periskin yarp-nameserver` (tools/periskin/yarp_nameserver_command.cpp).
 set_property(GLOBAL APPEND PROPERTY PERISKIN_CLI_LIBS periskin_yarp_wire)
@@ -43,4 +47,15 @@ if(PERISKIN_FUZZ)
     target_compile_options(yarp_fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined -g)
     target_link_options(yarp_fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
+endif()
+
+# The adapter plugin's tests (test/adapter/): codecs (unit), end to end on loopback (slow).
+if(PERISKIN_BUILD_TESTS)
+  periskin_add_gtest(NAME yarp_adapter_test
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_codec_test.cpp
+    LIBS periskin_yarp_wire LABELS unit)
+  periskin_add_gtest(NAME yarp_adapter_slow_test
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_sim_slow_test.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_real_slow_test.cpp
+    LIBS periskin_yarp_wire LABELS slow)
 endif()
