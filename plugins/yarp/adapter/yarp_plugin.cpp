@@ -65,6 +65,8 @@ class YarpPlugin : public plugin::Plugin {
         .def(std::string("/skinManager/skin_events:o"));
     s.add("events_port", ParamType::kString, "real mode: a stimulus events output to connect from (we also listen on <local_prefix>/events:i); empty: none")
         .def(std::string(""));
+    s.add("stimulus_objects", ParamType::kStringList, "real mode: world objects moved to the stimuli (by source name, else in order), so that the skin senses them")
+        .def_node(YAML::Load("[]"));
     s.add("pps_parts", ParamType::kStringList, "skin parts whose PPS activations are aggregated").def_node(YAML::Load("[]"));
     s.add("pps_topic_prefix", ParamType::kString, "bus prefix of the activations").def(std::string("pps"));
     s.add("pps_events_port", ParamType::kString, "aggregated PPS events output; empty: <ports prefix>/pps_events_aggreg:o").def(std::string(""));
@@ -123,6 +125,11 @@ class YarpPlugin : public plugin::Plugin {
     const std::string events_port = P.get_string("events_port");
     if (!events_port.empty()) check_port_name(P, "events_port", events_port);
 
+    for (const auto& name : P.get_strings("stimulus_objects")) {
+      auto id = ctx.world().find(name);
+      if (!id) P.fail("stimulus_objects", "names of world objects ('" + name + "' is none)");
+      stimulus_objects_.emplace_back(name, *id);
+    }
     behaviour_pub_ = ctx.bus().advertise<msgs::ControllerBehaviour>("controller/" + P.get_string("controller") + "/behaviour");
 
     try {
@@ -146,7 +153,7 @@ class YarpPlugin : public plugin::Plugin {
       behaviour_pub_.publish(msgs::ControllerBehaviour{b});
       ++behaviour_switches_;
     }
-    if (real_) inject_measurements(robot);
+    if (real_) inject_measurements(ctx.world(), robot);
     else apply_commands(robot);
   }
 
@@ -358,7 +365,7 @@ class YarpPlugin : public plugin::Plugin {
 
   // --- real robot ----------------------------------------------------------------------------
 
-  void inject_measurements(robot::SimRobot& robot) {
+  void inject_measurements(world::PhysicsWorld& world, robot::SimRobot& robot) {
     Eigen::VectorXd q = robot.joint_positions();
     bool changed = false;
     for (auto& j : joints_) {
@@ -445,7 +452,32 @@ class YarpPlugin : public plugin::Plugin {
         s.radius_m = e.radius > 0 ? e.radius : 0.0;
         out.sources.push_back(std::move(s));
       }
+      move_stimulus_objects(world, out);
       stimuli_pub_.publish(std::move(out));
+    }
+  }
+
+  /// Each stimulus object goes to the source of its name, else to the next unclaimed source.
+  void move_stimulus_objects(world::PhysicsWorld& world, const msgs::StimulusSources& src) {
+    std::vector<bool> used(src.sources.size(), false);
+    std::vector<int> target(stimulus_objects_.size(), -1);
+    for (std::size_t o = 0; o < stimulus_objects_.size(); ++o) {
+      for (std::size_t i = 0; i < src.sources.size(); ++i) {
+        if (!used[i] && src.sources[i].name == stimulus_objects_[o].first) target[o] = static_cast<int>(i), used[i] = true;
+      }
+    }
+    for (std::size_t o = 0, next = 0; o < stimulus_objects_.size(); ++o) {
+      while (target[o] < 0 && next < src.sources.size()) {
+        if (!used[next]) target[o] = static_cast<int>(next), used[next] = true;
+        ++next;
+      }
+      if (target[o] < 0) continue;
+      const auto& s = src.sources[target[o]];
+      const world::BodyId id = stimulus_objects_[o].second;
+      Pose X = world.pose(id);
+      X.translation() = s.p_W;
+      world.set_pose(id, X);
+      world.set_velocity(id, s.v_W, Vec3::Zero());
     }
   }
 
@@ -521,6 +553,7 @@ class YarpPlugin : public plugin::Plugin {
   std::vector<JointPart> joints_;
   std::vector<SkinPart> skins_;
   std::vector<PpsPart> pps_;
+  std::vector<std::pair<std::string, world::BodyId>> stimulus_objects_;
   std::unique_ptr<yarp::OutputPort> skin_events_out_, aggreg_out_;
   std::unique_ptr<yarp::InputPort> skin_events_in_, events_in_;
   std::unique_ptr<yarp::RpcServer> rpc_;

@@ -56,8 +56,10 @@ TEST(YarpAdapterReal, ATestRobotDrivesTheSimulationAndReceivesCommands) {
       "name_server_port: " + std::to_string(ns->port()) +
           ", joint_parts: [torso, left_arm],"
           " skin_parts: [left_hand, left_forearm, right_hand, right_forearm, right_upper_arm, torso],"
-          " pps_parts: [left_forearm], events_port: /robot/events:o",
-      true);
+          " pps_parts: [left_forearm], events_port: /robot/events:o, stimulus_objects: [ball]",
+      true,
+      "  - name: ball\n    sphere: {radius: 0.05}\n    position: [0, 0, 3]\n    mass: 0.1\n"
+      "    stimulus: true\n");
   auto sim = make_sim(world);
   auto joints = sim->bus().subscribe<msgs::JointStates>("robot/icub/joints");
   auto hand_pressure = sim->bus().subscribe<msgs::SkinPressure>("skin/left_hand/pressure");
@@ -139,6 +141,8 @@ TEST(YarpAdapterReal, ATestRobotDrivesTheSimulationAndReceivesCommands) {
   EXPECT_EQ(src->sources[0].name, "ball");
   EXPECT_TRUE(src->sources[0].p_W.isApprox(icub.root_pose() * Vec3(0.1, 0.2, 0.3)));
   EXPECT_DOUBLE_EQ(src->sources[0].radius_m, 0.05);
+  // The world's stimulus object went there, so that the skin plugin senses it.
+  EXPECT_TRUE(sim->world().pose(*sim->world().find("ball")).translation().isApprox(src->sources[0].p_W, 1e-9));
 
   // The controller's output goes back to the robot: a velocity target (here set as a
   // controller would, in PreStep after the adapter's injection) and the aggregated events.

@@ -26,7 +26,7 @@ inline std::unique_ptr<NameServer> start_name_server() {
 /// A world with robots/icub (arms at the home posture) and a yarp plugin whose params
 /// (a YAML flow map body, without braces) are `params`.
 inline std::filesystem::path write_world(const std::string& tag, const std::string& params,
-                                         bool real_robot = false) {
+                                         bool real_robot = false, const std::string& objects = "") {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("periskin_yarp_adapter_" + tag + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -34,7 +34,9 @@ inline std::filesystem::path write_world(const std::string& tag, const std::stri
   std::ofstream f(file);
   f << "name: yarp_" << tag << "\nseed: 1\nduration: 1.0\n";
   if (real_robot) f << "mode: real_robot\n";
-  f << "physics: {time_step: 0.001, substeps: 1}\n"
+  f << "physics: {time_step: 0.001, substeps: 1}\n";
+  if (!objects.empty()) f << "objects:\n" << objects;
+  f << ""
     << "robots:\n  - name: icub\n    urdf: " << (periskin::test::source_dir() / "robots/icub/icub.urdf").string()
     << "\n    control: motor\n"
     << "    initial_joints: {l_shoulder_pitch: -0.5236, l_shoulder_roll: 0.5236, l_elbow: 0.7854,"
