@@ -31,7 +31,15 @@ BehaviourRequest handle_behaviour_command(const Bottle& request, const std::stri
   const std::string what = word(request, 1);
   const bool is_behaviour = what == "behaviour" || what == "behavior";
   if (cmd == "help") {
-    r.reply = reply("ok", "set behaviour avoid|reach|off; get behaviour; help");
+    r.reply = reply("ok", "set behaviour avoid|reach|off; get behaviour; learning on|off; reset [part]; clear [part]; help");
+  } else if (cmd == "learning" && request.size() == 2 && (what == "on" || what == "off")) {
+    r.learner_action = "learning_" + what;
+    r.reply = reply("ok", *r.learner_action);
+  } else if ((cmd == "reset" || cmd == "clear") && request.size() <= 2 &&
+             (request.size() == 1 || !what.empty())) {
+    r.learner_action = cmd == "reset" ? "reset" : "clear_buffers";
+    r.learner_part = what;
+    r.reply = reply("ok", *r.learner_action);
   } else if (cmd == "get" && is_behaviour && request.size() == 2) {
     r.reply = reply("ok", current);
   } else if (cmd == "set" && is_behaviour && request.size() == 3) {

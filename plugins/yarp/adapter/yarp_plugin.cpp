@@ -13,6 +13,7 @@
 
 #include "engine/bus/msgs/controller_behaviour.h"
 #include "engine/bus/msgs/joint_states.h"
+#include "engine/bus/msgs/pps_command.h"
 #include "engine/bus/msgs/skin_contacts.h"
 #include "engine/bus/msgs/skin_pressure.h"
 #include "engine/bus/msgs/stimulus_sources.h"
@@ -131,6 +132,7 @@ class YarpPlugin : public plugin::Plugin {
       stimulus_objects_.emplace_back(name, *id);
     }
     behaviour_pub_ = ctx.bus().advertise<msgs::ControllerBehaviour>("controller/" + P.get_string("controller") + "/behaviour");
+    learner_pub_ = ctx.bus().advertise<msgs::PpsCommand>(P.get_string("pps_topic_prefix") + "/command");
 
     try {
       open_ports(ctx, aggreg_port, events_port);
@@ -145,14 +147,17 @@ class YarpPlugin : public plugin::Plugin {
     robot::SimRobot& robot = ctx.world().robot(robot_name_);
     // Behaviour switches from the RPC port (queued by the network thread).
     std::vector<std::string> switches;
+    std::vector<msgs::PpsCommand> learner;
     {
       std::lock_guard<std::mutex> lock(rpc_mutex_);
       switches.swap(pending_behaviours_);
+      learner.swap(pending_learner_);
     }
     for (auto& b : switches) {
       behaviour_pub_.publish(msgs::ControllerBehaviour{b});
       ++behaviour_switches_;
     }
+    for (auto& c : learner) learner_pub_.publish(std::move(c));
     if (real_) inject_measurements(ctx.world(), robot);
     else apply_commands(robot);
   }
@@ -300,6 +305,9 @@ class YarpPlugin : public plugin::Plugin {
         behaviour_ = *r.set;
         pending_behaviours_.push_back(*r.set);
         if (pending_behaviours_.size() > 64) pending_behaviours_.erase(pending_behaviours_.begin());
+      }
+      if (r.learner_action && pending_learner_.size() < 64) {
+        pending_learner_.push_back(msgs::PpsCommand{*r.learner_action, r.learner_part});
       }
       return r.reply;
     }, options_);
@@ -559,10 +567,12 @@ class YarpPlugin : public plugin::Plugin {
   std::unique_ptr<yarp::RpcServer> rpc_;
   bus::Publisher<msgs::ControllerBehaviour> behaviour_pub_;
   bus::Publisher<msgs::JointStates> joints_pub_;
+  bus::Publisher<msgs::PpsCommand> learner_pub_;
   bus::Publisher<msgs::StimulusSources> stimuli_pub_;
   std::mutex rpc_mutex_;
   std::string behaviour_;
   std::vector<std::string> pending_behaviours_;
+  std::vector<msgs::PpsCommand> pending_learner_;
   std::int32_t stamp_count_ = 0;
   int next_contact_id_ = 0;
   int64_t behaviour_switches_ = 0, bad_commands_ = 0, bad_events_ = 0, commands_applied_ = 0;

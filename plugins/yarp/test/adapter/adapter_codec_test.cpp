@@ -170,6 +170,13 @@ TEST(AdapterCommands, BehaviourRpc) {
   EXPECT_FALSE(r.set);
   EXPECT_EQ(r.reply.at(0).as_vocab(), "fail");
   EXPECT_EQ(handle_behaviour_command(parse_text("42"), "avoid").reply.at(0).as_vocab(), "fail");
+  r = handle_behaviour_command(parse_text("learning off"), "avoid");
+  EXPECT_EQ(*r.learner_action, "learning_off");
+  r = handle_behaviour_command(parse_text("reset l_forearm"), "avoid");
+  EXPECT_EQ(*r.learner_action, "reset");
+  EXPECT_EQ(r.learner_part, "l_forearm");
+  EXPECT_EQ(*handle_behaviour_command(parse_text("clear"), "avoid").learner_action, "clear_buffers");
+  EXPECT_FALSE(handle_behaviour_command(parse_text("learning maybe"), "avoid").learner_action);
 }
 
 TEST(AdapterNames, PortNamesAndPrefixes) {

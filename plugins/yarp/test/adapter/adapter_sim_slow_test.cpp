@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "engine/bus/msgs/controller_behaviour.h"
+#include "engine/bus/msgs/pps_command.h"
 #include "engine/core/error.h"
 #include "engine/bus/msgs/skin_contacts.h"
 #include "engine/bus/msgs/skin_pressure.h"
@@ -58,6 +59,7 @@ TEST(YarpAdapterSim, PublishesEncodersSkinAndEventsAndTakesCommands) {
                                             ", skin_parts: [left_forearm], pps_parts: [left_forearm]");
   auto sim = make_sim(world);
   auto behaviour = sim->bus().subscribe<msgs::ControllerBehaviour>("controller/controller/behaviour");
+  auto learner = sim->bus().subscribe<msgs::PpsCommand>("pps/command");
   auto pressure = sim->bus().advertise<msgs::SkinPressure>("skin/left_forearm/pressure");
   auto contacts = sim->bus().advertise<msgs::SkinContacts>("skin/left_forearm/contacts");
   auto activations = sim->bus().advertise<msgs::TaxelActivations>("pps/left_forearm/activations");
@@ -154,6 +156,13 @@ TEST(YarpAdapterSim, PublishesEncodersSkinAndEventsAndTakesCommands) {
   EXPECT_EQ(reply->at(0).as_vocab(), "fail");
   sim->step();
   EXPECT_TRUE(behaviour.take().empty());
+  // Learner commands go to pps/command.
+  reply = rpc.call(Bottle{Value::string("learning"), Value::string("off")});
+  EXPECT_EQ(reply->at(0).as_vocab(), "ok");
+  sim->step();
+  auto lc = learner.take();
+  ASSERT_EQ(lc.size(), 1u);
+  EXPECT_EQ(lc[0].msg->action, "learning_off");
   const auto s = sim->summary()["plugins"]["yarp"];
   EXPECT_EQ(s["behaviour_switches"], 1);
   EXPECT_GE(s["commands"].get<int>(), 1);
