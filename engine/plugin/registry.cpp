@@ -35,7 +35,9 @@ std::string Registry::origin(const std::string& name) const {
 }
 
 const PluginInfo* load_plugin_library(const std::string& path) {
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_NODELETE: a refused library stays mapped, so that atexit handlers it may have
+  // registered while loading (function-local statics) never point into unmapped code.
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (!handle) {
     const char* why = ::dlerror();
     throw core::InputError(path + ": cannot load plugin library: " + (why ? why : "unknown error"));
