@@ -3,6 +3,10 @@
 # engine/<area>/*.cpp. Unit tests: engine/<area>/test/*_test.cpp become one executable per
 # area (<area>_test, label unit); *_slow_test.cpp go into <area>_slow_test (label slow).
 
+# engine/render: OpenGL through glvnd's libOpenGL + libEGL (headless), PNG files through libpng.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PNG REQUIRED)
+
 file(GLOB periskin_engine_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(periskin SHARED ${periskin_engine_sources})
 target_include_directories(periskin PUBLIC
@@ -10,7 +14,7 @@ target_include_directories(periskin PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(periskin
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt yaml-cpp
-  PRIVATE PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp OpenGL::OpenGL OpenGL::EGL PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(periskin PRIVATE BT_USE_DOUBLE_PRECISION
   PERISKIN_SOURCE_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 set_target_properties(periskin PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

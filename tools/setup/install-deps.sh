@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev liburdfdom-dev libassimp-dev
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
 )

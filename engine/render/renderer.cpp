@@ -1,0 +1,267 @@
+#include "engine/render/renderer.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/render/gl_api.h"
+
+namespace periskin::render {
+namespace {
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_rgba;
+uniform mat4 u_X_CG;
+uniform mat3 u_R_CG;
+uniform mat4 u_P;
+uniform vec4 u_rgba;
+out vec3 v_p_C;
+out vec3 v_n_C;
+out vec4 v_rgba;
+void main() {
+  vec4 p_C = u_X_CG * vec4(a_position, 1.0);
+  v_p_C = p_C.xyz;
+  v_n_C = u_R_CG * a_normal;
+  v_rgba = a_rgba * u_rgba;
+  gl_Position = u_P * p_C;
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 v_p_C;
+in vec3 v_n_C;
+in vec4 v_rgba;
+uniform vec3 u_light_C;
+uniform float u_ambient;
+uniform float u_diffuse;
+uniform int u_lighting;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out float o_depth_m;
+void main() {
+  vec3 c = v_rgba.rgb;
+  if (u_lighting != 0) {
+    vec3 n = normalize(v_n_C);
+    if (dot(n, v_p_C) > 0.0) n = -n;  // two-sided: the side facing the camera
+    c *= u_ambient + u_diffuse * max(dot(n, u_light_C), 0.0);
+  }
+  o_color = vec4(min(c, vec3(1.0)), v_rgba.a);
+  o_depth_m = v_p_C.z;
+}
+)";
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
+    glDeleteShader(s);
+    throw core::Error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return s;
+}
+
+struct GpuMesh {
+  std::weak_ptr<const MeshData> source;
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei count = 0;
+  bool coloured = false;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  GLuint program = 0;
+  GLint u_X_CG = -1, u_R_CG = -1, u_P = -1, u_rgba = -1, u_light_C = -1, u_ambient = -1,
+        u_diffuse = -1, u_lighting = -1;
+  std::map<const MeshData*, GpuMesh> meshes;
+
+  ~Impl() {
+    for (auto& [key, m] : meshes) release(m);
+    if (program) glDeleteProgram(program);
+  }
+
+  static void release(GpuMesh& m) {
+    glDeleteVertexArrays(1, &m.vao);
+    glDeleteBuffers(1, &m.vbo);
+    glDeleteBuffers(1, &m.ebo);
+  }
+
+  // The GPU copy of `mesh`, uploading it (or replacing a stale entry at the same address).
+  GpuMesh& gpu(const std::shared_ptr<const MeshData>& mesh, std::int64_t& uploads) {
+    auto it = meshes.find(mesh.get());
+    if (it != meshes.end()) {
+      if (it->second.source.lock() == mesh) return it->second;
+      release(it->second);
+      meshes.erase(it);
+    }
+    const MeshData& d = *mesh;
+    GpuMesh g;
+    g.source = mesh;
+    g.coloured = !d.rgba.empty() && d.rgba.size() == d.positions.size();
+    const std::size_t n = d.positions.size();
+    const std::size_t stride = g.coloured ? 10 : 6;
+    std::vector<float> interleaved(n * stride);
+    for (std::size_t i = 0; i < n; ++i) {
+      float* v = &interleaved[i * stride];
+      for (int k = 0; k < 3; ++k) v[k] = d.positions[i][k];
+      for (int k = 0; k < 3; ++k) v[3 + k] = i < d.normals.size() ? d.normals[i][k] : 0.0f;
+      if (g.coloured) {
+        for (int k = 0; k < 4; ++k) v[6 + k] = d.rgba[i][k];
+      }
+    }
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                 interleaved.data(), GL_STATIC_DRAW);
+    const auto bytes = static_cast<GLsizei>(stride * sizeof(float));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, bytes, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, bytes,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    if (g.coloured) {
+      glEnableVertexAttribArray(2);
+      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, bytes,
+                            reinterpret_cast<const void*>(6 * sizeof(float)));
+    } else {
+      glDisableVertexAttribArray(2);
+    }
+    glGenBuffers(1, &g.ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(d.indices.size() * sizeof(std::uint32_t)),
+                 d.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    g.count = static_cast<GLsizei>(d.indices.size());
+    ++uploads;
+    return meshes.emplace(mesh.get(), g).first->second;
+  }
+
+  // Frees GPU copies of meshes nobody holds any more.
+  void collect() {
+    for (auto it = meshes.begin(); it != meshes.end();) {
+      if (it->second.source.expired()) {
+        release(it->second);
+        it = meshes.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
+  const auto* version = glGetString(GL_VERSION);
+  if (!version) throw core::Error("renderer: no current OpenGL context (create an EglContext first)");
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetProgramInfoLog(p, sizeof(log) - 1, nullptr, log);
+    glDeleteProgram(p);
+    throw core::Error(std::string("renderer: shaders do not link: ") + log);
+  }
+  impl_->program = p;
+  impl_->u_X_CG = glGetUniformLocation(p, "u_X_CG");
+  impl_->u_R_CG = glGetUniformLocation(p, "u_R_CG");
+  impl_->u_P = glGetUniformLocation(p, "u_P");
+  impl_->u_rgba = glGetUniformLocation(p, "u_rgba");
+  impl_->u_light_C = glGetUniformLocation(p, "u_light_C");
+  impl_->u_ambient = glGetUniformLocation(p, "u_ambient");
+  impl_->u_diffuse = glGetUniformLocation(p, "u_diffuse");
+  impl_->u_lighting = glGetUniformLocation(p, "u_lighting");
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::render(const Scene& scene, const CameraView& view, RenderTarget& target) {
+  if (view.intrinsics.width != target.width() || view.intrinsics.height != target.height()) {
+    throw core::Error("renderer: camera of " + std::to_string(view.intrinsics.width) + "x" +
+                      std::to_string(view.intrinsics.height) + " into a render target of " +
+                      std::to_string(target.width()) + "x" + std::to_string(target.height()));
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, buffers);
+  glViewport(0, 0, target.width(), target.height());
+  const float bg[4] = {scene.background_rgb.x(), scene.background_rgb.y(),
+                       scene.background_rgb.z(), 1.0f};
+  const float no_depth[4] = {0, 0, 0, 0};
+  const float far_z = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, bg);
+  glClearBufferfv(GL_COLOR, 1, no_depth);
+  glClearBufferfv(GL_DEPTH, 0, &far_z);
+  draw(scene, view, /*flip_y=*/false, true);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::render_to_bound_framebuffer(const Scene& scene, const CameraView& view, int x,
+                                           int y, bool flip_y) {
+  glViewport(x, y, view.intrinsics.width, view.intrinsics.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, view.intrinsics.width, view.intrinsics.height);
+  glClearColor(scene.background_rgb.x(), scene.background_rgb.y(), scene.background_rgb.z(), 1);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  draw(scene, view, flip_y, false);
+}
+
+void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, bool) {
+  Impl& im = *impl_;
+  im.collect();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glUseProgram(im.program);
+  Eigen::Matrix4f P = view.intrinsics.gl_projection();
+  if (flip_y) P.row(1) *= -1.0f;
+  glUniformMatrix4fv(im.u_P, 1, GL_FALSE, P.data());
+  const Pose X_CW = view.X_WC.inverse();
+  const Vec3 l_C = (X_CW.linear() * scene.light.direction_W).normalized();
+  glUniform3f(im.u_light_C, static_cast<float>(l_C.x()), static_cast<float>(l_C.y()),
+              static_cast<float>(l_C.z()));
+  glUniform1f(im.u_ambient, scene.light.ambient);
+  glUniform1f(im.u_diffuse, scene.light.diffuse);
+  glUniform1i(im.u_lighting, scene.lighting ? 1 : 0);
+  stats_.items = 0;
+  stats_.triangles = 0;
+  for (const SceneItem& item : scene.items) {
+    if (!item.visible || !item.mesh || item.mesh->indices.empty()) continue;
+    GpuMesh& g = im.gpu(item.mesh, stats_.meshes_uploaded);
+    // Pose composed in double, then rounded: float precision relative to the camera.
+    const Pose X_CG = X_CW * item.X_WG;
+    const Eigen::Matrix4f M = X_CG.matrix().cast<float>();
+    const Eigen::Matrix3f R = X_CG.linear().cast<float>();
+    glUniformMatrix4fv(im.u_X_CG, 1, GL_FALSE, M.data());
+    glUniformMatrix3fv(im.u_R_CG, 1, GL_FALSE, R.data());
+    glUniform4f(im.u_rgba, item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
+    glBindVertexArray(g.vao);
+    if (!g.coloured) glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
+    glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    ++stats_.items;
+    stats_.triangles += g.count / 3;
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+}  // namespace periskin::render

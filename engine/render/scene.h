@@ -1,0 +1,51 @@
+// Scene: what the renderer draws, independent of any GL context (the eye cameras' EGL
+// context and a viewer's window share it): mesh instances placed in the world frame W, a
+// directional light and the background.
+//
+// An item draws `mesh` (in its frame G) at X_WG with colour = vertex colour (white when the
+// mesh has none) x rgba. Alpha is kept but not blended: everything is drawn opaque.
+// world::WorldScene (engine/world/world_scene.h) builds and updates a Scene from a
+// PhysicsWorld; tests and tools may fill one by hand.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/frames.h"
+#include "engine/render/mesh_data.h"
+
+namespace periskin::render {
+
+struct SceneItem {
+  std::string name;  ///< e.g. "ball", "icub/l_hand/palm" (for tools and debugging)
+  std::shared_ptr<const MeshData> mesh;
+  Pose X_WG = Pose::Identity();
+  Eigen::Vector4f rgba{1, 1, 1, 1};
+  bool visible = true;
+};
+
+/// A directional light: `direction_W` points from the scene towards the light (any length).
+/// Shading is ambient + diffuse * max(0, n . l), two-sided.
+struct Light {
+  Vec3 direction_W{-0.4, -0.3, 1.0};
+  float ambient = 0.4f;
+  float diffuse = 0.6f;
+};
+
+struct Scene {
+  std::vector<SceneItem> items;
+  Light light;
+  Eigen::Vector3f background_rgb{0.62f, 0.66f, 0.70f};
+  /// Unlit: every pixel is its item's colour exactly (for colour-marker tests).
+  bool lighting = true;
+
+  int add(SceneItem item) {
+    items.push_back(std::move(item));
+    return static_cast<int>(items.size()) - 1;
+  }
+};
+
+}  // namespace periskin::render
