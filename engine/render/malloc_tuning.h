@@ -15,8 +15,15 @@ namespace periskin::render {
 /// Heap top kept before glibc trims it (bytes).
 inline constexpr std::size_t kMallocTrimThresholdBytes = std::size_t{1} << 30;
 
-/// mallopt(M_TRIM_THRESHOLD, kMallocTrimThresholdBytes), once per process. Returns true when
-/// the setting is in effect (false where the C library has no mallopt).
+/// Allocations up to this size come from the heap, not from mmap (bytes; glibc's maximum).
+/// Needed with a fixed trim threshold: setting M_TRIM_THRESHOLD turns off glibc's dynamic
+/// mmap threshold, which would otherwise send every large per-frame buffer through
+/// mmap/munmap (and page faults) again.
+inline constexpr std::size_t kMallocMmapThresholdBytes = std::size_t{32} << 20;
+
+/// mallopt(M_TRIM_THRESHOLD, kMallocTrimThresholdBytes) and mallopt(M_MMAP_THRESHOLD,
+/// kMallocMmapThresholdBytes), once per process. Returns true when the settings are in
+/// effect (false where the C library has no mallopt).
 bool tune_malloc_for_llvmpipe();
 
 /// Whether tune_malloc_for_llvmpipe() has been applied in this process.

@@ -38,12 +38,14 @@ uniform vec3 u_light_C;
 uniform float u_ambient;
 uniform float u_diffuse;
 uniform int u_lighting;
+uniform int u_faceted;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth_m;
 void main() {
   vec3 c = v_rgba.rgb;
   if (u_lighting != 0) {
-    vec3 n = normalize(v_n_C);
+    // Faceted meshes: the triangle's own normal, from the screen-space derivatives.
+    vec3 n = u_faceted != 0 ? normalize(cross(dFdx(v_p_C), dFdy(v_p_C))) : normalize(v_n_C);
     if (dot(n, v_p_C) > 0.0) n = -n;  // two-sided: the side facing the camera
     c *= u_ambient + u_diffuse * max(dot(n, u_light_C), 0.0);
   }
@@ -72,6 +74,7 @@ struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei count = 0;
   bool coloured = false;
+  bool faceted = false;
 };
 
 }  // namespace
@@ -79,7 +82,7 @@ struct GpuMesh {
 struct Renderer::Impl {
   GLuint program = 0;
   GLint u_X_CG = -1, u_R_CG = -1, u_P = -1, u_rgba = -1, u_light_C = -1, u_ambient = -1,
-        u_diffuse = -1, u_lighting = -1;
+        u_diffuse = -1, u_lighting = -1, u_faceted = -1;
   std::map<const MeshData*, GpuMesh> meshes;
 
   ~Impl() {
@@ -105,15 +108,20 @@ struct Renderer::Impl {
     GpuMesh g;
     g.source = mesh;
     g.coloured = !d.rgba.empty() && d.rgba.size() == d.positions.size();
+    g.faceted = d.normals.size() != d.positions.size();
     const std::size_t n = d.positions.size();
-    const std::size_t stride = g.coloured ? 10 : 6;
+    // Interleaved: position, normal (smooth meshes only), colour (coloured meshes only).
+    const std::size_t normal_at = 3, rgba_at = g.faceted ? 3 : 6;
+    const std::size_t stride = rgba_at + (g.coloured ? 4 : 0);
     std::vector<float> interleaved(n * stride);
     for (std::size_t i = 0; i < n; ++i) {
       float* v = &interleaved[i * stride];
       for (int k = 0; k < 3; ++k) v[k] = d.positions[i][k];
-      for (int k = 0; k < 3; ++k) v[3 + k] = i < d.normals.size() ? d.normals[i][k] : 0.0f;
+      if (!g.faceted) {
+        for (int k = 0; k < 3; ++k) v[normal_at + k] = d.normals[i][k];
+      }
       if (g.coloured) {
-        for (int k = 0; k < 4; ++k) v[6 + k] = d.rgba[i][k];
+        for (int k = 0; k < 4; ++k) v[rgba_at + k] = d.rgba[i][k];
       }
     }
     glGenVertexArrays(1, &g.vao);
@@ -123,15 +131,20 @@ struct Renderer::Impl {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
                  interleaved.data(), GL_STATIC_DRAW);
     const auto bytes = static_cast<GLsizei>(stride * sizeof(float));
+    auto offset = [](std::size_t floats) {
+      return reinterpret_cast<const void*>(floats * sizeof(float));
+    };
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, bytes, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, bytes,
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    if (!g.faceted) {
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, bytes, offset(normal_at));
+    } else {
+      glDisableVertexAttribArray(1);
+    }
     if (g.coloured) {
       glEnableVertexAttribArray(2);
-      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, bytes,
-                            reinterpret_cast<const void*>(6 * sizeof(float)));
+      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, bytes, offset(rgba_at));
     } else {
       glDisableVertexAttribArray(2);
     }
@@ -187,6 +200,7 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   impl_->u_ambient = glGetUniformLocation(p, "u_ambient");
   impl_->u_diffuse = glGetUniformLocation(p, "u_diffuse");
   impl_->u_lighting = glGetUniformLocation(p, "u_lighting");
+  impl_->u_faceted = glGetUniformLocation(p, "u_faceted");
 }
 
 Renderer::~Renderer() = default;
@@ -256,6 +270,7 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
     glUniform4f(im.u_rgba, item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
     glBindVertexArray(g.vao);
     if (!g.coloured) glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
+    glUniform1i(im.u_faceted, g.faceted ? 1 : 0);
     glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
     ++stats_.items;
     stats_.triangles += g.count / 3;

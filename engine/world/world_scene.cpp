@@ -109,7 +109,7 @@ void WorldScene::rebuild(const PhysicsWorld& world) {
                 std::vector<Eigen::Vector3f> vertices;
                 vertices.reserve(tm.vertices.size());
                 for (const Vec3& p : tm.vertices) vertices.push_back(p.cast<float>());
-                return render::MeshData::flat_shaded(vertices, tm.triangles, tm.vertex_rgba);
+                return render::MeshData::faceted(vertices, tm.triangles, tm.vertex_rgba);
               });
               if (!tm.vertex_rgba.empty()) {
                 rgba = Eigen::Vector4d::Ones();
