@@ -6,6 +6,7 @@
 
 #include "engine/bus/msgs/image.h"
 #include "engine/core/error.h"
+#include "engine/core/rng.h"
 #include "engine/render/camera_intrinsics.h"
 #include "engine/robot/sim_robot.h"
 #include "engine/runner/simulation.h"
@@ -237,6 +238,59 @@ TEST(CameraPlugin, OwnHandAppearsWhereTheKinematicsProjectsIt) {
   const double z_hit = (X_WC.inverse() * hit.p_W).z();
   EXPECT_NEAR(depth->depth_at(i, j), z_hit, 2.5e-3);
   EXPECT_GT(depth_without->depth_at(i, j) == 0 ? 1e9 : depth_without->depth_at(i, j), z_hit + 0.01);
+}
+
+// The point closest to two rays (midpoint of their common perpendicular).
+Vec3 triangulate(const Vec3& o1, const Vec3& d1, const Vec3& o2, const Vec3& d2) {
+  const Vec3 w = o1 - o2;
+  const double a = d1.dot(d1), b = d1.dot(d2), c = d2.dot(d2), d = d1.dot(w), e = d2.dot(w);
+  const double den = a * c - b * b;
+  const double s = (b * e - c * d) / den, t = (a * e - b * d) / den;
+  return 0.5 * ((o1 + s * d1) + (o2 + t * d2));
+}
+
+TEST(CameraPlugin, StereoTriangulationOfAMarkerThroughTheIcubEyes) {
+  // A 1 cm red marker at 0.25-0.6 m from the eyes (verged eyes: general two-ray
+  // triangulation with the published intrinsics and X_WC of both images).
+  const std::map<std::string, double> joints = {{"neck_pitch", -0.2}, {"l_eye_pan_joint", 0.05},
+                                                {"r_eye_pan_joint", -0.05}};
+  runner::Simulation probe(icub_world(joints, YAML::Node(YAML::NodeType::Map)), "/tmp/periskin_camera_test");
+  const Pose X_WL0 = probe.world().frame_pose("icub", "l_eye");
+  const Pose X_WR0 = probe.world().frame_pose("icub", "r_eye");
+  const Vec3 mid = 0.5 * (X_WL0.translation() + X_WR0.translation());
+  const Mat3 R = X_WL0.linear();
+  core::RngStream rng(3, "camera_test/markers");
+  std::vector<double> errors;
+  for (int n = 0; n < 12; ++n) {
+    const double range = 0.25 + 0.35 * n / 11.0;
+    const Vec3 p_W = mid + R * Vec3(rng.uniform(-0.3, 0.3) * range, rng.uniform(-0.25, 0.25) * range, range);
+    world::WorldSpec spec = icub_world(joints, YAML::Load("{lighting: false}"));
+    world::ObjectSpec m;
+    m.name = "marker";
+    m.shape.radius = 0.005;
+    m.motion = world::Motion::kStatic;
+    m.X_WB = make_pose(p_W);
+    m.rgba = Eigen::Vector4d(1, 0, 0, 1);
+    spec.objects.push_back(m);
+    runner::Simulation sim(spec, "/tmp/periskin_camera_test");
+    auto l = sim.bus().subscribe<msgs::Image>("camera/left/image");
+    auto r = sim.bus().subscribe<msgs::Image>("camera/right/image");
+    sim.step();
+    const auto li = l.take().back(), ri = r.take().back();
+    auto red = [](const std::uint8_t* p) { return p[0] > 200 && p[1] < 30 && p[2] < 30; };
+    const Blob bl = blob(*li, red), br = blob(*ri, red);
+    ASSERT_GT(bl.area, 3) << "marker " << n;
+    ASSERT_GT(br.area, 3) << "marker " << n;
+    const Pose X_WCl = X_WC_of(*li), X_WCr = X_WC_of(*ri);
+    const Vec3 dl = X_WCl.linear() * intrinsics_of(*li).unproject(bl.u, bl.v, 1.0);
+    const Vec3 dr = X_WCr.linear() * intrinsics_of(*ri).unproject(br.u, br.v, 1.0);
+    const Vec3 est = triangulate(X_WCl.translation(), dl, X_WCr.translation(), dr);
+    errors.push_back((est - p_W).norm());
+    EXPECT_LT(errors.back(), 0.01) << "marker at " << range << " m";
+  }
+  std::sort(errors.begin(), errors.end());
+  std::cout << "stereo triangulation error over " << errors.size() << " markers at 0.25-0.6 m: median "
+            << errors[errors.size() / 2] * 1e3 << " mm, max " << errors.back() * 1e3 << " mm\n";
 }
 
 TEST(CameraPlugin, BadParametersAreLocatedErrors) {
