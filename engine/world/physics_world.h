@@ -40,7 +40,8 @@ struct BodyInfo {
   std::string name;  ///< object name, or "<robot>/<link>"
   BodyKind kind = BodyKind::kObject;
   Motion motion = Motion::kDynamic;
-  ShapeSpec shape;  ///< objects only
+  ShapeSpec shape;  ///< objects; robot links that are stimulus sources
+  Pose X_BS = Pose::Identity();  ///< pose of `shape` in the body frame B
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};
   bool stimulus = false;
   std::string robot;  ///< robot links only
@@ -81,6 +82,9 @@ class PhysicsWorld {
 
   /// Advances by one time step and refreshes the contact list.
   void step();
+  /// Advances the clock by one time step without physics (real-robot mode): nothing moves
+  /// unless a plugin moves it; the contact list is empty.
+  void advance_clock();
 
   // --- bodies (read) ---
   std::vector<BodyId> body_ids() const;  ///< ascending

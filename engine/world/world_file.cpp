@@ -92,7 +92,7 @@ ShapeSpec parse_shape(const MapReader& obj, const Located& at) {
 
 RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   MapReader m(at, {"name", "urdf", "position", "rpy", "rpy_deg", "fixed_base", "initial_joints",
-                   "locked_joints", "control"});
+                   "locked_joints", "control", "stimulus_frames"});
   RobotSpec r;
   r.name = m.get("name").as_string();
   if (r.name.empty()) m.at("name").fail("a non-empty name");
@@ -117,6 +117,18 @@ RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   if (m.has("control")) {
     r.control = m.at("control").as_string();
     if (r.control != "motor" && r.control != "pd") m.at("control").fail("'motor' or 'pd'");
+  }
+  if (m.has("stimulus_frames")) {
+    const Located list = m.at("stimulus_frames");
+    if (!list.node.IsSequence()) list.fail("a list of {frame, radius} blocks");
+    for (size_t i = 0; i < list.node.size(); ++i) {
+      MapReader f(list.element(list.node[i], i), {"frame", "radius"});
+      StimulusFrameSpec sf;
+      sf.frame = f.get("frame").as_string();
+      if (f.has("radius")) sf.radius = f.at("radius").as_double(1e-4, 1.0, "m");
+      f.finish();
+      r.stimulus_frames.push_back(sf);
+    }
   }
   m.finish();
   return r;
@@ -201,12 +213,18 @@ WorldSpec load_world_file(const fs::path& file) {
   const YAML::Node root = load_yaml_file(file.string());
   const Located top{root, file.string(), ""};
   if (!root.IsMap()) top.fail("a world file: a YAML map with keys name, physics, objects, ...");
-  MapReader m(top, {"name", "seed", "duration", "physics", "model_paths", "objects", "robots",
-                    "plugins", "outputs"});
+  MapReader m(top, {"name", "mode", "seed", "duration", "physics", "model_paths", "objects",
+                    "robots", "plugins", "outputs"});
   WorldSpec w;
   w.file = file;
   const fs::path base = file.has_parent_path() ? file.parent_path() : fs::path(".");
   w.name = m.has("name") ? m.at("name").as_string() : file.stem().string();
+  if (m.has("mode")) {
+    const std::string mode = m.at("mode").as_string();
+    if (mode == "simulation") w.mode = RunMode::kSimulation;
+    else if (mode == "real_robot") w.mode = RunMode::kRealRobot;
+    else m.at("mode").fail("simulation or real_robot");
+  }
   if (m.has("seed")) w.seed = m.at("seed").as_uint64();
   if (m.has("physics")) w.physics = parse_physics(m.at("physics"));
   if (m.has("duration")) w.duration = m.at("duration").as_double(0.0, kMaxDuration, "s");
