@@ -68,6 +68,12 @@ class CameraPlugin : public plugin::Plugin {
   void configure(plugin::ConfigureContext& ctx) override {
     const plugin::Params& p = ctx.params();
     world::PhysicsWorld& w = ctx.world();
+    if (ctx.world_spec().mode == world::RunMode::kRealRobot) {
+      // The real robot's cameras publish there (through its adapter); rendered images of an
+      // unstepped world would only shadow them.
+      throw core::InputError("camera: renders the simulated world, not available in real-robot "
+                             "mode (the robot adapter publishes the real eye images)");
+    }
     robot_ = p.get_string("robot");
     const auto robots = w.robot_names();
     if (robot_.empty()) {
