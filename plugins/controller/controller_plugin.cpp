@@ -51,6 +51,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/robot/dof_groups.h"
 #include "engine/bus/msgs/controller_behaviour.h"
 #include "engine/bus/msgs/controller_state.h"
 #include "engine/bus/msgs/taxel_activations.h"
@@ -147,17 +148,7 @@ class ControllerPlugin : public plugin::Plugin {
     // Candidate dofs.
     std::set<int> candidates;
     for (const auto& d : P.get_strings("dofs")) {
-      std::vector<std::string> joints;
-      if (d == "arm") {
-        for (const char* side : {"l_", "r_"})
-          for (const char* j : {"shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
-                                "wrist_prosup", "wrist_pitch", "wrist_yaw"})
-            joints.push_back(std::string(side) + j);
-      } else if (d == "torso") {
-        joints = {"torso_pitch", "torso_roll", "torso_yaw"};
-      } else {
-        joints = {d};
-      }
+      const std::vector<std::string> joints = robot::dof_group_joints(d);
       for (const auto& j : joints) {
         int idx = -1;
         try {

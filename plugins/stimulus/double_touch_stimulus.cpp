@@ -56,6 +56,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/robot/dof_groups.h"
 #include "engine/bus/msgs/object_event.h"
 #include "engine/bus/msgs/stimulus_sources.h"
 #include "engine/core/atomic_file.h"
@@ -152,17 +153,7 @@ class DoubleTouchStimulus : public plugin::Plugin {
 
     // Dofs.
     for (const auto& d : P.get_strings("dofs")) {
-      std::vector<std::string> joints;
-      if (d == "arm") {
-        for (const char* side : {"l_", "r_"})
-          for (const char* j : {"shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
-                                "wrist_prosup", "wrist_pitch", "wrist_yaw"})
-            joints.push_back(std::string(side) + j);
-      } else if (d == "torso") {
-        joints = {"torso_pitch", "torso_roll", "torso_yaw"};
-      } else {
-        joints = {d};
-      }
+      const std::vector<std::string> joints = robot::dof_group_joints(d);
       for (const auto& j : joints) {
         int idx = -1;
         try {
