@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "engine/robot/sim_robot.h"
+#include "engine/skin/shape_sdf.h"
 #include "engine/skin/proximity_sensor.h"
 #include "engine/skin/taxel_frame.h"
 #include "engine/world/physics_world.h"
@@ -224,41 +225,11 @@ std::unique_ptr<Scene> make_icub_scene() {
   return sp;
 }
 
-// Independent ground truth for disagreements: sphere tracing of signed distance functions.
-double sdf(const world::ShapeSpec& s, const Vec3& p) {
-  switch (s.type) {
-    case world::ShapeType::kSphere:
-      return p.norm() - s.radius;
-    case world::ShapeType::kBox: {
-      const Vec3 q = p.cwiseAbs() - 0.5 * s.size;
-      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-    }
-    case world::ShapeType::kCylinder: {
-      const Eigen::Vector2d d(std::hypot(p.x(), p.y()) - s.radius, std::abs(p.z()) - 0.5 * s.length);
-      return std::min(std::max(d.x(), d.y()), 0.0) + d.cwiseMax(0.0).norm();
-    }
-    case world::ShapeType::kCapsule: {
-      const Vec3 c(0, 0, std::clamp(p.z(), -0.5 * s.length, 0.5 * s.length));
-      return (p - c).norm() - s.radius;
-    }
-  }
-  return 1e9;
-}
-
+// Independent ground truth for disagreements: sphere tracing (engine/skin/shape_sdf.h).
 double march(const std::vector<skin::Stimulus>& stimuli, const Vec3& o_W, const Vec3& d_W, double t_max) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& st : stimuli) {
-    const Pose X_SW = st.X_WS.inverse();
-    const Vec3 o = X_SW * o_W, d = X_SW.linear() * d_W;
-    double t = 0.0;
-    for (int i = 0; i < 100000 && t <= t_max; ++i) {
-      const double f = sdf(st.shape, o + t * d);
-      if (f < 1e-9) {
-        best = std::min(best, t);
-        break;
-      }
-      t += f;
-    }
+    best = std::min(best, skin::march_ray(st.shape, st.X_WS, o_W, d_W, t_max, 1e-9, 100000));
   }
   return best;
 }

@@ -1,5 +1,6 @@
 // Proximity sensing: distances along receptive-field rays, the cone, D and TTC (paper
 // eqs. 1-2) against analytic values, and exact ray entries against ray-marched ground truth.
+#include "engine/skin/shape_sdf.h"
 #include "engine/skin/proximity_sensor.h"
 
 #include <gtest/gtest.h>
@@ -166,39 +167,10 @@ TEST(skin_proximity, MovingSkinGivesRelativeVelocityAndNearestPoint) {
   EXPECT_NEAR(out.states[0].TTC, 0.7, 1e-9);
 }
 
-// Signed distance functions for sphere tracing (independent of the analytic code).
-double sdf(const world::ShapeSpec& s, const Vec3& p) {
-  switch (s.type) {
-    case world::ShapeType::kSphere:
-      return p.norm() - s.radius;
-    case world::ShapeType::kBox: {
-      const Vec3 q = p.cwiseAbs() - 0.5 * s.size;
-      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-    }
-    case world::ShapeType::kCylinder: {
-      const Eigen::Vector2d d(std::hypot(p.x(), p.y()) - s.radius, std::abs(p.z()) - 0.5 * s.length);
-      return std::min(std::max(d.x(), d.y()), 0.0) + d.cwiseMax(0.0).norm();
-    }
-    case world::ShapeType::kCapsule: {
-      const Vec3 c(0, 0, std::clamp(p.z(), -0.5 * s.length, 0.5 * s.length));
-      return (p - c).norm() - s.radius;
-    }
-  }
-  return 1e9;
-}
-
-// Ray-marched first hit along o + t d in [0, t_max], or +inf.
+// Ray-marched first hit along o + t d in [0, t_max], or +inf (engine/skin/shape_sdf.h,
+// independent of the analytic code).
 double march(const world::ShapeSpec& s, const Pose& X_WS, const Vec3& o_W, const Vec3& d_W, double t_max) {
-  const Pose X_SW = X_WS.inverse();
-  const Vec3 o = X_SW * o_W;
-  const Vec3 d = X_SW.linear() * d_W;
-  double t = 0.0;
-  for (int i = 0; i < 200000 && t <= t_max; ++i) {
-    const double f = sdf(s, o + t * d);
-    if (f < 1e-8) return t;
-    t += f;
-  }
-  return std::numeric_limits<double>::infinity();
+  return march_ray(s, X_WS, o_W, d_W, t_max, 1e-8, 200000);
 }
 
 Mat3 random_rotation(core::RngStream& rng) {
