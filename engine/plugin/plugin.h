@@ -58,6 +58,13 @@ class ConfigureContext : public ContextBase {
   const std::filesystem::path& output_dir() const { return output_dir_; }
   /// The rate the plugin runs at (Hz); the physics rate when the world file gives none.
   double rate_hz() const { return rate_hz_; }
+  /// The robot a string parameter names (e.g. `robot`); a located error when the world has
+  /// no robot of that name.
+  robot::SimRobot& robot_param(const std::string& param) const {
+    const std::string name = params_.get_string(param);
+    if (!world_.has_robot(name)) params_.fail(param, "the name of a robot in the world");
+    return world_.robot(name);
+  }
   /// A random stream unique to this plugin instance (and sub-stream name), from the seed.
   core::RngStream rng(const std::string& stream = "") const {
     return core::RngStream(spec_.seed, "plugin/" + instance_name() + "/" + stream);

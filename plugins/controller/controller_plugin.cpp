@@ -122,9 +122,8 @@ class ControllerPlugin : public plugin::Plugin {
 
   void configure(plugin::ConfigureContext& ctx) override {
     const auto& P = ctx.params();
-    robot_ = P.get_string("robot");
-    if (!ctx.world().has_robot(robot_)) P.fail("robot", "the name of a robot in the world");
-    const robot::SimRobot& r = ctx.world().robot(robot_);
+    const robot::SimRobot& r = ctx.robot_param("robot");
+    robot_ = r.name();
     const robot::Kinematics& kin = r.kinematics();
     behaviour_ = P.get_string("behaviour");
     threshold_ = P.get_double("threshold");

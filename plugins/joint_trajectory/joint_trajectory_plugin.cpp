@@ -33,10 +33,7 @@ class JointTrajectoryPlugin : public plugin::Plugin {
 
   void configure(plugin::ConfigureContext& ctx) override {
     const auto& p = ctx.params();
-    robot_ = p.get_string("robot");
-    if (!ctx.world().has_robot(robot_)) {
-      p.fail("robot", "the name of a robot in the world");
-    }
+    robot_ = ctx.robot_param("robot").name();
     times_ = p.get_doubles("times");
     if (times_.empty()) p.fail("times", "at least one waypoint time");
     for (size_t i = 1; i < times_.size(); ++i) {

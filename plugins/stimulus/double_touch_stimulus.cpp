@@ -114,9 +114,8 @@ class DoubleTouchStimulus : public plugin::Plugin {
 
   void configure(plugin::ConfigureContext& ctx) override {
     const auto& P = ctx.params();
-    robot_ = P.get_string("robot");
-    if (!ctx.world().has_robot(robot_)) P.fail("robot", "the name of a robot in the world");
-    const robot::SimRobot& r = ctx.world().robot(robot_);
+    const robot::SimRobot& r = ctx.robot_param("robot");
+    robot_ = r.name();
     const robot::Kinematics& kin = r.kinematics();
     taxel_frame_ = P.get_string("taxel_frame");
     if (!kin.has_frame(taxel_frame_)) P.fail("taxel_frame", "a frame of robot '" + robot_ + "'");

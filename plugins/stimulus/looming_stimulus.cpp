@@ -122,9 +122,8 @@ class LoomingStimulus : public plugin::Plugin {
 
   void configure(plugin::ConfigureContext& ctx) override {
     const auto& P = ctx.params();
-    robot_ = P.get_string("robot");
-    if (!ctx.world().has_robot(robot_)) P.fail("robot", "the name of a robot in the world");
-    const robot::SimRobot& r = ctx.world().robot(robot_);
+    const robot::SimRobot& r = ctx.robot_param("robot");
+    robot_ = r.name();
     const world::Located targets = P.get_node("targets");
     if (targets.node.size() > 0) {
       if (P.given("frame")) P.fail("frame", "either `frame` or `targets`, not both");
