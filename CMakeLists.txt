@@ -28,6 +28,9 @@ find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc video calib3d)  # plugins/vision
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)                # tools/viewer
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)               # tools/viewer
 
 include(cmake/periskin_helpers.cmake)
 include(cmake/periskin_plugin.cmake)

@@ -6,6 +6,7 @@ packages=(
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev liburdfdom-dev libassimp-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
+  libopencv-dev libglfw3-dev libimgui-dev xvfb xauth xdotool
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
   clang-14 libclang-rt-14-dev
