@@ -2,10 +2,14 @@
 // pressure and contact events) for every configured skin part. See README.md.
 //
 // Senses: stimulus bodies (world objects with `stimulus: true`, with a primitive shape)
-//   inside the taxels' receptive fields; contact points on each part's body.
+//   inside the taxels' receptive fields (unless world_stimuli is false), and spheres
+//   published as msgs::StimulusSources on the `sources` topics (double_touch's fingertip,
+//   the vision trackers' estimates); contact points on each part's body.
 // Frames: part frame P = attachment frame F composed with the offset X_FP; taxel frames T
 //   (engine/skin/taxel_frame.h); W for world fields.
 // Phase: PostStep at rate_hz (default 50 Hz).
+// Topics in: the `sources` topics (msgs::StimulusSources, the latest message of each, its
+//   points moved on by v_W to the update time; older than source_timeout_s: ignored).
 // Topics out, per part: skin/<part>/proximity (msgs::SkinProximity), skin/<part>/stimuli
 //   (msgs::SkinStimuli), skin/<part>/pressure (msgs::SkinPressure), skin/<part>/contacts
 //   (msgs::SkinContacts).
@@ -14,6 +18,7 @@
 #include <deque>
 
 #include "engine/bus/msgs/skin_contacts.h"
+#include "engine/bus/msgs/stimulus_sources.h"
 #include "engine/bus/msgs/skin_pressure.h"
 #include "engine/bus/msgs/skin_proximity.h"
 #include "engine/bus/msgs/skin_stimuli.h"
@@ -74,6 +79,14 @@ class SkinPlugin : public plugin::Plugin {
     s.add("latency", ParamType::kDouble, "outputs are published this long after they are sensed")
         .unit("s").range(0.0, 10.0).def(0.0);
     s.add("publish_stimuli", ParamType::kBool, "publish skin/<part>/stimuli").def(true);
+    s.add("world_stimuli", ParamType::kBool, "sense the world's stimulus bodies").def(true);
+    s.add("sources", ParamType::kStringList,
+          "topics of msgs::StimulusSources whose points (spheres) are sensed as stimuli")
+        .def(std::vector<std::string>{});
+    s.add("source_timeout_s", ParamType::kDouble, "a sources message older than this is ignored")
+        .unit("s").range(0.0, 1e6).def(0.2);
+    s.add("source_extrapolation", ParamType::kBool,
+          "move each source on by its velocity from its message's time to the update time").def(true);
     return s;
   }
 
@@ -107,6 +120,13 @@ class SkinPlugin : public plugin::Plugin {
     point_name_ = P.get_string("stimulus_point");
     velocity_name_ = P.get_string("stimulus_velocity");
     noise_ = std::make_unique<core::RngStream>(ctx.rng("noise"));
+    world_stimuli_ = P.get_bool("world_stimuli");
+    source_timeout_ = P.get_double("source_timeout_s");
+    source_extrapolation_ = P.get_bool("source_extrapolation");
+    for (const auto& topic : P.get_strings("sources")) {
+      if (topic.empty()) P.fail("sources", "non-empty topic names");
+      sources_.push_back({ctx.bus().subscribe<msgs::StimulusSources>(topic, 16), nullptr, 0.0});
+    }
     core::RngStream dead_rng = ctx.rng("dead");
 
     const world::Located parts = P.get_node("parts");
@@ -183,7 +203,12 @@ class SkinPlugin : public plugin::Plugin {
     if (default_rate_ && !default_rate_->due(ctx.step())) return;
     const auto& w = ctx.world();
     const auto t0 = std::chrono::steady_clock::now();
-    skin::collect_stimuli(w, exclude_, stimuli_);
+    if (world_stimuli_) {
+      skin::collect_stimuli(w, exclude_, stimuli_);
+    } else {
+      stimuli_.clear();
+    }
+    add_source_stimuli(w, ctx.t());
     Bundle bundle;
     bundle.due = ctx.t() + latency_;
     for (auto& part : parts_) {
@@ -287,6 +312,37 @@ class SkinPlugin : public plugin::Plugin {
   }
 
  private:
+  struct Source {
+    bus::Subscription<msgs::StimulusSources> sub;
+    std::shared_ptr<const msgs::StimulusSources> last;
+    double t = 0.0;  // time of `last`'s publication
+  };
+
+  // The latest message of every `sources` topic, as spheres at p_W (+ v_W (t - t_msg)).
+  void add_source_stimuli(const world::PhysicsWorld& w, double t) {
+    for (auto& src : sources_) {
+      for (auto& e : src.sub.take()) {
+        src.last = e.msg;
+        src.t = e.stamp.t;
+      }
+      if (!src.last || t - src.t > source_timeout_ + 1e-12) continue;
+      const double dt = source_extrapolation_ ? t - src.t : 0.0;
+      for (const auto& p : src.last->sources) {
+        if (!(p.radius_m > 0.0) || !p.p_W.allFinite() || !p.v_W.allFinite()) continue;
+        skin::Stimulus s;
+        const auto id = p.body.empty() ? std::nullopt : w.find(p.body);
+        s.body = id ? *id : -1;
+        s.name = p.name;
+        s.shape.type = world::ShapeType::kSphere;
+        s.shape.radius = p.radius_m;
+        s.X_WS = make_pose(p.p_W + dt * p.v_W);
+        s.v_WS = p.v_W;
+        s.bounding_radius = p.radius_m;
+        stimuli_.push_back(std::move(s));
+      }
+    }
+  }
+
   struct Part {
     std::string name;
     std::string frame;
@@ -326,6 +382,10 @@ class SkinPlugin : public plugin::Plugin {
   std::vector<Part> parts_;
   std::vector<world::BodyId> exclude_;
   std::vector<skin::Stimulus> stimuli_;
+  bool world_stimuli_ = true;
+  double source_timeout_ = 0.2;
+  bool source_extrapolation_ = true;
+  std::vector<Source> sources_;
   std::vector<skin::TouchPoint> points_;
   skin::ProximityResult result_;
   skin::TouchResult touch_;

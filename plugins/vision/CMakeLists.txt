@@ -1,2 +1,9 @@
-periskin_add_plugin(NAME vision SOURCES marker_tracker_plugin.cpp)
-periskin_add_gtest(NAME vision_test SOURCES test/marker_tracker_test.cpp LIBS periskin LABELS unit)
+# plugins/vision: marker_tracker (HSV colour marker) and object_tracker (motion detection,
+# CamShift, stereo triangulation, Kalman filter), both publishing vision/<instance>/markers
+# and vision/<instance>/sources (README.md).
+periskin_add_plugin(NAME vision
+  SOURCES marker_tracker_plugin.cpp object_tracker_plugin.cpp stereo_pair.cpp track_output.cpp
+          constant_velocity_filter.cpp
+  LIBS ${OpenCV_LIBS})
+periskin_add_gtest(NAME vision_test SOURCES test/marker_tracker_test.cpp test/object_tracker_test.cpp
+  test/constant_velocity_filter_test.cpp LIBS periskin LABELS unit)

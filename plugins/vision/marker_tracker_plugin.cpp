@@ -1,5 +1,5 @@
 // marker_tracker: a colour marker (e.g. the fingertip marker of double touch with vision,
-// paper Table 2) found in both eye images by HSV thresholding and triangulated.
+// paper Table 2) found in both eye images by HSV thresholding, triangulated and filtered.
 //
 // Senses: the camera plugin's colour images <camera_prefix>/<left>/image and .../<right>/image
 // (msgs::Image, rgb8) — nothing of the world itself.
@@ -7,35 +7,32 @@
 // when hue_min_deg > hue_max_deg), saturation >= s_min and value >= v_min; their centroid
 // is the marker's image position (one marker per tracker). With both images seeing it, the
 // point closest to the two viewing rays (from each image's X_WC and intrinsics) is the
-// estimate. No distortion model: the renderer's images are ideal pinholes.
+// measurement (stereo_pair.h), then a constant-velocity Kalman filter in the robot root frame
+// gives position and velocity (track_output.h). No distortion model: the renderer's images
+// are ideal pinholes.
 // Frames: p_W in the world, p_R in the robot root frame (from the images' X_WC and X_RC).
 // Phase: PostStep, every step (it publishes when a new stereo pair has arrived); give it a
 // priority above the camera plugin's (or place it after it) to use a pair in its own step.
 // Parameters:
-//   name           string   marker name in the output                          ("marker")
 //   camera_prefix  string   topic prefix of the camera plugin                  ("camera")
 //   left, right    string   camera names                                ("left", "right")
 //   hue_min_deg, hue_max_deg  double deg  hue band (red: 340 .. 20)            (340, 20)
 //   s_min, v_min   double   minimum saturation and value, 0..1                 (0.5, 0.3)
 //   min_pixels     int      blobs smaller than this are not seen                 (4)
-// Output: vision/<instance>/markers (msgs::VisualMarkers, engine/bus/msgs/visual_markers.h).
+//   name, radius_m (0.008), max_ray_gap_m, accel_noise_mps2, position_noise_m, max_gap_s:
+//                  the track output (track_output.h)
+// Output: vision/<instance>/markers (msgs::VisualMarkers) and vision/<instance>/sources
+//   (msgs::StimulusSources: the filtered marker as a sphere of radius_m, for the skin).
 #include <algorithm>
 #include <cmath>
 
-#include "engine/bus/message_types.h"
 #include "engine/bus/msgs/image.h"
-#include "engine/bus/msgs/visual_markers.h"
 #include "engine/plugin/registry.h"
+#include "plugins/vision/track_output.h"
 
 namespace periskin::plugins {
 
-PERISKIN_BUS_MESSAGE(msgs::VisualMarkers);
-
 namespace {
-
-struct Blob {
-  double u = 0, v = 0, area = 0;
-};
 
 // Hue (deg, 0..360), saturation and value (0..1) of an RGB pixel.
 void hsv(const std::uint8_t* p, double& h, double& s, double& v) {
@@ -61,7 +58,7 @@ class MarkerTrackerPlugin : public plugin::Plugin {
   static plugin::Schema schema() {
     using plugin::ParamType;
     plugin::Schema s;
-    s.add("name", ParamType::kString, "marker name in the output").def("marker");
+    vision::add_track_params(s, "marker", 0.008);
     s.add("camera_prefix", ParamType::kString, "topic prefix of the camera plugin").def("camera");
     s.add("left", ParamType::kString, "left camera name").def("left");
     s.add("right", ParamType::kString, "right camera name").def("right");
@@ -76,63 +73,24 @@ class MarkerTrackerPlugin : public plugin::Plugin {
 
   void configure(plugin::ConfigureContext& ctx) override {
     const plugin::Params& p = ctx.params();
-    name_ = p.get_string("name");
-    const std::string prefix = p.get_string("camera_prefix");
-    left_ = ctx.bus().subscribe<msgs::Image>(prefix + "/" + p.get_string("left") + "/image", 4);
-    right_ = ctx.bus().subscribe<msgs::Image>(prefix + "/" + p.get_string("right") + "/image", 4);
+    input_ = vision::StereoPairInput(ctx.bus(), p.get_string("camera_prefix"), p.get_string("left"),
+                                     p.get_string("right"));
     h_min_ = p.get_double("hue_min_deg");
     h_max_ = p.get_double("hue_max_deg");
     s_min_ = p.get_double("s_min");
     v_min_ = p.get_double("v_min");
     min_pixels_ = static_cast<double>(p.get_int("min_pixels"));
-    pub_ = ctx.bus().advertise<msgs::VisualMarkers>("vision/" + ctx.instance_name() + "/markers");
+    output_.configure(ctx, vision::read_track_params(p));
   }
 
   void post_step(plugin::PostStepContext&) override {
-    for (auto& e : left_.take()) last_left_ = e.msg;
-    for (auto& e : right_.take()) last_right_ = e.msg;
-    if (!last_left_ || !last_right_) return;
-    if (last_left_->frame_index == used_left_ && last_right_->frame_index == used_right_) return;
-    if (last_left_->p_WC == last_right_->p_WC) return;  // not a stereo pair
-    // A pair: both images of the same camera call (same frame index when rendered together).
-    if (last_left_->frame_index != last_right_->frame_index) return;
-    used_left_ = last_left_->frame_index;
-    used_right_ = last_right_->frame_index;
-    msgs::VisualMarkers out;
-    out.robot = last_left_->robot;
-    msgs::VisualMarker m;
-    m.name = name_;
-    const Blob bl = find(*last_left_), br = find(*last_right_);
-    m.visible_left = bl.area >= min_pixels_;
-    m.visible_right = br.area >= min_pixels_;
-    m.u_left = bl.u, m.v_left = bl.v, m.area_left = bl.area;
-    m.u_right = br.u, m.v_right = br.v, m.area_right = br.area;
-    if (m.visible_left && m.visible_right) {
-      const Vec3 ol = last_left_->p_WC, orr = last_right_->p_WC;
-      const Vec3 dl = ray(*last_left_, bl), dr = ray(*last_right_, br);
-      const Vec3 w = ol - orr;
-      const double a = dl.dot(dl), b = dl.dot(dr), c = dr.dot(dr), d = dl.dot(w), e = dr.dot(w);
-      const double den = a * c - b * b;
-      if (den > 1e-12) {
-        const double s = (b * e - c * d) / den, t = (a * e - b * d) / den;
-        const Vec3 pl = ol + s * dl, pr = orr + t * dr;
-        m.triangulated = s > 0 && t > 0;
-        m.p_W = 0.5 * (pl + pr);
-        m.ray_gap_m = (pl - pr).norm();
-        // X_WR = X_WC X_RC^-1 from the left image.
-        const Pose X_WC = make_pose(last_left_->p_WC, last_left_->q_WC.toRotationMatrix());
-        const Pose X_RC = make_pose(last_left_->p_RC, last_left_->q_RC.toRotationMatrix());
-        m.p_R = (X_WC * X_RC.inverse()).inverse() * m.p_W;
-      }
-    }
-    out.markers.push_back(m);
-    pub_.publish(std::move(out));
-    ++published_;
-    if (m.triangulated) ++triangulated_;
+    const auto pair = input_.next();
+    if (!pair) return;
+    output_.publish(*pair, find(*pair->left), find(*pair->right));
   }
 
   nlohmann::json summary() const override {
-    return {{"published", published_}, {"triangulated", triangulated_}};
+    return output_.summary();
   }
 
  private:
@@ -141,8 +99,8 @@ class MarkerTrackerPlugin : public plugin::Plugin {
     return h_min_ <= h_max_ ? (h >= h_min_ && h <= h_max_) : (h >= h_min_ || h <= h_max_);
   }
 
-  Blob find(const msgs::Image& img) const {
-    Blob b;
+  vision::EyeObservation find(const msgs::Image& img) const {
+    vision::EyeObservation b;
     if (img.encoding != "rgb8") return b;
     for (int j = 0; j < img.height; ++j) {
       for (int i = 0; i < img.width; ++i) {
@@ -158,22 +116,13 @@ class MarkerTrackerPlugin : public plugin::Plugin {
       b.u /= b.area;
       b.v /= b.area;
     }
+    b.visible = b.area >= min_pixels_;
     return b;
   }
 
-  static Vec3 ray(const msgs::Image& img, const Blob& b) {
-    const auto& k = img.intrinsics;
-    const Vec3 d_C((b.u - k.cx) / k.fx, (b.v - k.cy) / k.fy, 1.0);
-    return img.q_WC.toRotationMatrix() * d_C;
-  }
-
-  std::string name_;
-  bus::Subscription<msgs::Image> left_, right_;
-  std::shared_ptr<const msgs::Image> last_left_, last_right_;
-  std::int64_t used_left_ = -1, used_right_ = -1;
+  vision::StereoPairInput input_;
   double h_min_ = 340, h_max_ = 20, s_min_ = 0.5, v_min_ = 0.3, min_pixels_ = 4;
-  bus::Publisher<msgs::VisualMarkers> pub_;
-  std::int64_t published_ = 0, triangulated_ = 0;
+  vision::TrackOutput output_;
 };
 
 PERISKIN_PLUGIN(MarkerTrackerPlugin, "marker_tracker",

@@ -1,10 +1,14 @@
-// Topic vision/<instance>/markers (publisher: plugin marker_tracker): colour markers found
-// in a stereo pair of eye-camera images and triangulated.
+// Topic vision/<instance>/markers (publishers: plugins marker_tracker and object_tracker):
+// colour markers or moving objects found in a stereo pair of eye-camera images, triangulated
+// and filtered.
 //
 // Per marker: the blob in each image (pixel centroid u, v in the continuous image
 // coordinates of msgs::Image, and its area in pixels; visible = area >= the tracker's
 // minimum), and, when both images see it, the triangulated point: p_W (world), p_R (robot
 // root frame R), ray_gap_m (distance between the two viewing rays, m: a consistency check).
+// filtered: the tracker's constant-velocity Kalman filter has a state (it had at least one
+// triangulated measurement and has not lost the target); then p_R_filtered, v_R (m, m/s, in
+// R) and the same in W (p_W_filtered, v_W).
 // image_step: the physics step of the images used; t: their time (s).
 #pragma once
 
@@ -24,10 +28,15 @@ struct VisualMarker {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_R = Eigen::Vector3d::Zero();
   double ray_gap_m = 0;
+  bool filtered = false;
+  Eigen::Vector3d p_R_filtered = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_R = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W_filtered = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(VisualMarker, name, visible_left, visible_right, u_left, v_left,
                                    area_left, u_right, v_right, area_right, triangulated, p_W,
-                                   p_R, ray_gap_m)
+                                   p_R, ray_gap_m, filtered, p_R_filtered, v_R, p_W_filtered, v_W)
 
 struct VisualMarkers {
   static constexpr const char* kType = "periskin.msgs.VisualMarkers";

@@ -9,6 +9,7 @@
 #include "engine/bus/msgs/skin_pressure.h"
 #include "engine/bus/msgs/skin_proximity.h"
 #include "engine/bus/msgs/skin_stimuli.h"
+#include "engine/bus/msgs/stimulus_sources.h"
 #include "engine/core/error.h"
 #include "engine/runner/simulation.h"
 #include "engine/world/world_file.h"
@@ -236,6 +237,70 @@ TEST(skin_plugin, MovingSkinSeesRelativeVelocity) {
     }
     EXPECT_GT(seen, 10) << mode;
   }
+}
+
+// Stimuli from a sources topic instead of the world's bodies: a point published at 30 Hz
+// descending at 0.1 m/s onto the slab's centre taxel is sensed at its position moved on by
+// its velocity to each 50 Hz update; the world's stimulus ball is ignored.
+TEST(skin_plugin, SourcesTopicReplacesWorldStimuli) {
+  const std::string objects =
+      "  - {name: slab, box: {size: [0.1, 0.1, 0.02]}, position: [0, 0, 0.5], motion: static}\n"
+      "  - {name: ball, sphere: {radius: 0.02}, position: [0, 0, 0.6], motion: static, stimulus: true}\n";
+  const auto file = write_world("sources", objects,
+                                "      world_stimuli: false\n      sources: [test/sources]\n");
+  runner::Simulation sim(world::load_world_file(file), file.parent_path());
+  auto pub = sim.bus().advertise<msgs::StimulusSources>("test/sources");
+  auto stim = sim.bus().subscribe<msgs::SkinStimuli>("skin/slab/stimuli");
+  const double top = 0.51;  // taxel plane (slab top + 0.01 offset - 0.01 half height... = 0.51)
+  int seen = 0;
+  for (int k = 0; k < 500; ++k) {
+    const double t = sim.world().time();
+    if (k % 33 == 0) {  // ~30 Hz, published before the step: stamped at t
+      msgs::StimulusSources src;
+      msgs::StimulusSource p;
+      p.name = "estimate";
+      p.p_W = Vec3(0, 0, top + 0.15 - 0.1 * t);
+      p.v_W = Vec3(0, 0, -0.1);
+      p.radius_m = 0.01;
+      src.sources.push_back(p);
+      pub.publish(src);
+    }
+    sim.step();
+    for (const auto& e : stim.take()) {
+      for (const auto& x : e->stimuli) {
+        EXPECT_EQ(x.object, "estimate");
+        if (x.taxel != 12) continue;
+        EXPECT_NEAR(x.p_TS.z(), 0.15 - 0.1 * e.stamp.t, 1e-9);
+        EXPECT_NEAR(x.v_TS_T.z(), -0.1, 1e-9);
+        ++seen;
+      }
+    }
+  }
+  EXPECT_GE(seen, 24);  // 50 Hz over 0.5 s
+}
+
+TEST(skin_plugin, StaleSourcesAreIgnored) {
+  const std::string objects = "  - {name: slab, box: {size: [0.1, 0.1, 0.02]}, position: [0, 0, 0.5], motion: static}\n";
+  const auto file = write_world("stale", objects, "      sources: [test/sources]\n      source_timeout_s: 0.05\n");
+  runner::Simulation sim(world::load_world_file(file), file.parent_path());
+  auto pub = sim.bus().advertise<msgs::StimulusSources>("test/sources");
+  auto stim = sim.bus().subscribe<msgs::SkinStimuli>("skin/slab/stimuli");
+  msgs::StimulusSources src;
+  msgs::StimulusSource p;
+  p.name = "once";
+  p.p_W = Vec3(0, 0, 0.6);
+  p.radius_m = 0.01;
+  src.sources.push_back(p);
+  pub.publish(src);
+  std::vector<size_t> counts;
+  for (int k = 0; k < 200; ++k) {
+    sim.step();
+    for (const auto& e : stim.take()) counts.push_back(e->stimuli.size());
+  }
+  ASSERT_EQ(counts.size(), 10u);
+  EXPECT_GT(counts[0], 0u);   // t = 0.001: fresh
+  EXPECT_EQ(counts[3], 0u);   // t = 0.061: older than 0.05 s
+  EXPECT_EQ(counts.back(), 0u);
 }
 
 }  // namespace

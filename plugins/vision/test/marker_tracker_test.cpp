@@ -6,38 +6,13 @@
 #include "engine/bus/msgs/visual_markers.h"
 #include "engine/robot/sim_robot.h"
 #include "engine/runner/simulation.h"
-#include "tests/support/test_paths.h"
+#include "tests/support/icub_ball_world.h"
 
 namespace periskin::test {
 namespace {
 
 world::WorldSpec world_with_ball(const Vec3& p_W, const Vec3& v_W) {
-  world::WorldSpec w;
-  w.name = "marker_test";
-  w.file = source_dir() / "worlds/marker_test.yaml";
-  world::RobotSpec r;
-  r.name = "icub";
-  r.urdf = source_dir() / "robots/icub/icub.urdf";
-  r.initial_joints = {{"neck_pitch", -0.2}};
-  w.robots.push_back(r);
-  world::ObjectSpec ball;
-  ball.name = "ball";
-  ball.shape.radius = 0.012;
-  ball.motion = world::Motion::kKinematic;
-  ball.X_WB = make_pose(p_W);
-  ball.v_WB = v_W;
-  ball.rgba = Eigen::Vector4d(0.9, 0.1, 0.1, 1);
-  w.objects.push_back(ball);
-  world::PluginSpec cam;
-  cam.type = cam.name = "camera";
-  cam.params = YAML::Node(YAML::NodeType::Map);
-  w.plugins.push_back(cam);
-  world::PluginSpec tracker;
-  tracker.type = tracker.name = "marker_tracker";
-  tracker.priority = 1;
-  tracker.params = YAML::Load("{name: ball}");
-  w.plugins.push_back(tracker);
-  return w;
+  return icub_ball_world(p_W, v_W, {0.9, 0.1, 0.1, 1}, 0.012, "marker_tracker", "{name: ball}");
 }
 
 TEST(MarkerTracker, TriangulatesAMovingBallWithinOneCentimetre) {
