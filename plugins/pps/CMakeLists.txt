@@ -33,7 +33,8 @@ endif()
 # The engine-facing learner plugin (plugin/; README.md "The learner plugin"): consumes the
 # skin's bus messages only. Its tests run worlds: plugin/test/*_test.cpp -> pps_plugin_test
 # (label integration), *_slow_test.cpp -> pps_plugin_slow_test (label slow).
-periskin_add_plugin(NAME pps SOURCES plugin/pps_plugin.cpp plugin/pps_message_types.cpp LIBS periskin_pps_core)
+periskin_add_plugin(NAME pps SOURCES plugin/pps_plugin.cpp plugin/pps_message_types.cpp plugin/pps_compare_plugin.cpp
+  LIBS periskin_pps_core)
 file(GLOB pps_plugin_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/test/*_test.cpp)
 file(GLOB pps_plugin_slow_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/test/*_slow_test.cpp)
 if(pps_plugin_slow_tests)
