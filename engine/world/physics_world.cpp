@@ -123,6 +123,8 @@ robot::SimRobot& PhysicsWorld::add_robot(const RobotSpec& spec,
   options.X_WR = spec.X_WR;
   options.initial_positions = spec.initial_joints;
   options.locked_joints = spec.locked_joints;
+  options.self_collision = spec.self_collision;
+  options.self_collision_min_joint_distance = spec.self_collision_min_joint_distance;
   options.control_mode = spec.control == "pd" ? robot::ControlMode::kPdTorque : robot::ControlMode::kMotor;
   options.time_step = spec_.time_step / spec_.substeps;
   auto sim = std::make_unique<robot::SimRobot>(model, impl_->world, options);
@@ -237,7 +239,11 @@ BodyId PhysicsWorld::add_object(const ObjectSpec& spec) {
   const BodyId id = impl_->next_id++;
   e.info.id = id;
   e.object->setUserIndex(id);
-  impl_->world.addRigidBody(e.rigid.get());
+  if (spec.collides) {
+    impl_->world.addRigidBody(e.rigid.get());
+  } else {
+    impl_->world.addRigidBody(e.rigid.get(), 0, 0);  // in no collision group: never meets anything
+  }
   impl_->by_name[spec.name] = id;
   impl_->bodies.emplace(id, std::move(e));
   return id;

@@ -92,7 +92,8 @@ ShapeSpec parse_shape(const MapReader& obj, const Located& at) {
 
 RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   MapReader m(at, {"name", "urdf", "position", "rpy", "rpy_deg", "fixed_base", "initial_joints",
-                   "locked_joints", "control", "stimulus_frames"});
+                   "locked_joints", "control", "stimulus_frames", "self_collision",
+                   "self_collision_min_joint_distance"});
   RobotSpec r;
   r.name = m.get("name").as_string();
   if (r.name.empty()) m.at("name").fail("a non-empty name");
@@ -117,6 +118,10 @@ RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   if (m.has("control")) {
     r.control = m.at("control").as_string();
     if (r.control != "motor" && r.control != "pd") m.at("control").fail("'motor' or 'pd'");
+  }
+  if (m.has("self_collision")) r.self_collision = m.at("self_collision").as_bool();
+  if (m.has("self_collision_min_joint_distance")) {
+    r.self_collision_min_joint_distance = m.at("self_collision_min_joint_distance").as_int(0, 1000);
   }
   if (m.has("stimulus_frames")) {
     const Located list = m.at("stimulus_frames");
@@ -171,7 +176,7 @@ Pose parse_pose(const MapReader& m) {
 ObjectSpec parse_object(const Located& at) {
   MapReader m(at, {"name", "sphere", "box", "cylinder", "capsule", "position", "rpy", "rpy_deg",
                    "velocity", "angular_velocity", "motion", "mass", "color", "friction",
-                   "restitution", "rolling_friction", "stimulus"});
+                   "restitution", "rolling_friction", "stimulus", "collides"});
   ObjectSpec o;
   o.name = m.get("name").as_string();
   if (o.name.empty() || o.name.find('/') != std::string::npos) {
@@ -205,6 +210,7 @@ ObjectSpec parse_object(const Located& at) {
   if (m.has("restitution")) o.restitution = m.at("restitution").as_double(0.0, 1.0);
   if (m.has("rolling_friction")) o.rolling_friction = m.at("rolling_friction").as_double(0.0, 1.0, "m");
   if (m.has("stimulus")) o.stimulus = m.at("stimulus").as_bool();
+  if (m.has("collides")) o.collides = m.at("collides").as_bool();
   m.finish();
   return o;
 }

@@ -52,6 +52,9 @@ struct ObjectSpec {
   double restitution = 0.0;
   double rolling_friction = 0.0;  ///< resists rolling (m); 0: spheres roll forever
   bool stimulus = false;  ///< sensed by the skin as a stimulus
+  /// false: no contacts and no ray hits at all (a purely visual object, e.g. a colour
+  /// marker moved along with a robot link by the `attach` plugin); still rendered.
+  bool collides = true;
 };
 
 /// A robot link that the skin senses as a stimulus: a sphere at a frame of the robot
@@ -70,6 +73,10 @@ struct RobotSpec {
   std::vector<std::string> locked_joints;
   std::string control = "motor";  ///< "motor" (Bullet joint motors) or "pd" (PD torques)
   std::vector<StimulusFrameSpec> stimulus_frames;
+  /// Collisions between the robot's own links (robot::SimRobotOptions::self_collision),
+  /// except between links at most self_collision_min_joint_distance movable joints apart.
+  bool self_collision = false;
+  int self_collision_min_joint_distance = 1;
 };
 
 struct PluginSpec {

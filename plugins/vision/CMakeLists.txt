@@ -7,6 +7,7 @@ periskin_add_plugin(NAME vision
   LIBS ${OpenCV_LIBS})
 periskin_add_gtest(NAME vision_test SOURCES test/marker_tracker_test.cpp test/object_tracker_test.cpp
   test/constant_velocity_filter_test.cpp LIBS periskin LABELS unit)
-# worlds/external_objects_visual.yaml shortened to 20 s (label slow, ~30 s).
+# worlds/external_objects_visual.yaml shortened to 20 s (~35 s) and worlds/double_touch_visual.yaml
+# to 12 s (~15 s) (label slow).
 periskin_add_gtest(NAME vision_slow_test SOURCES test/external_objects_visual_slow_test.cpp LIBS periskin
   LABELS slow)

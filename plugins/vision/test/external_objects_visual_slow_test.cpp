@@ -3,6 +3,9 @@
 // estimates learns a representation close to the one learned from ground truth on the same
 // trials: pps_compare's mean |activation difference| over the taxels with data is small and
 // the two regression offsets (Fig 8) differ by less than 2 cm. Prints the measures.
+// worlds/double_touch_visual.yaml shortened to 12 s (2 touches): the fingertip marker is
+// triangulated at almost every pair, both learners train on the same touches, pps_compare
+// compares them.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -50,6 +53,35 @@ TEST(ExternalObjectsVisual, VisualLearnerIsCloseToTheGroundTruthLearner) {
   ASSERT_GT(cmp["taxels_with_offsets"].get<int>(), 0);
   EXPECT_LT(std::abs(cmp["offset_difference_m"].get<double>()), 0.02);
   EXPECT_TRUE(std::filesystem::exists(out / "pps_compare.json"));
+}
+
+TEST(DoubleTouchVisual, MarkerLearnerTrainsOnTheSameTouches) {
+  world::WorldSpec spec = world::load_world_file(source_dir() / "worlds/double_touch_visual.yaml");
+  spec.duration = 12.0;
+  const auto out = std::filesystem::temp_directory_path() / "periskin_double_touch_visual";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  nlohmann::json s;
+  {
+    runner::Simulation sim(spec, out);
+    sim.run(spec.duration);
+    sim.finish();
+    s = sim.summary()["plugins"];
+  }
+  const auto& tracker = s["marker_tracker"];
+  const auto& gt = s["pps"]["parts"]["l_forearm"];
+  const auto& vis = s["pps_vision"]["parts"]["l_forearm_vision"];
+  const auto& cmp = s["pps_compare"];
+  std::cout << "marker: " << tracker["triangulated"] << " of " << tracker["published"] << " pairs triangulated; "
+            << "touches " << s["touch"]["touches"] << ", contact onsets " << gt["contact_onsets"] << " / "
+            << vis["contact_onsets"] << "; mean |activation difference| " << cmp["mean_abs_activation_difference"]
+            << "; offsets " << cmp["reference_offset_m"] << " / " << cmp["compare_offset_m"] << " m\n";
+  EXPECT_GT(tracker["triangulated"].get<int>(), tracker["published"].get<int>() * 8 / 10);
+  EXPECT_GE(gt["contact_onsets"].get<int>(), 2);
+  EXPECT_EQ(gt["contact_onsets"], vis["contact_onsets"]);
+  EXPECT_GT(vis["positive_samples"].get<int>(), 0);
+  EXPECT_GT(cmp["taxels_compared"].get<int>(), 5);
+  EXPECT_LT(cmp["mean_abs_activation_difference"].get<double>(), 0.2);
 }
 
 }  // namespace
