@@ -17,19 +17,21 @@
 namespace periskin::test {
 namespace {
 
-TEST(ExternalObjectsVisual, VisualLearnerIsCloseToTheGroundTruthLearner) {
-  world::WorldSpec spec = world::load_world_file(source_dir() / "worlds/external_objects_visual.yaml");
-  spec.duration = 20.0;
-  const auto out = std::filesystem::temp_directory_path() / "periskin_external_objects_visual";
+// Runs a world file of worlds/ for `duration` s into a fresh temp folder; the plugins' summaries.
+nlohmann::json run_world(const std::string& name, double duration) {
+  world::WorldSpec spec = world::load_world_file(source_dir() / ("worlds/" + name + ".yaml"));
+  spec.duration = duration;
+  const auto out = std::filesystem::temp_directory_path() / ("periskin_" + name);
   std::filesystem::remove_all(out);
   std::filesystem::create_directories(out);
-  nlohmann::json s;
-  {
-    runner::Simulation sim(spec, out);
-    sim.run(spec.duration);
-    sim.finish();
-    s = sim.summary()["plugins"];
-  }
+  runner::Simulation sim(spec, out);
+  sim.run(spec.duration);
+  sim.finish();
+  return sim.summary()["plugins"];
+}
+
+TEST(ExternalObjectsVisual, VisualLearnerIsCloseToTheGroundTruthLearner) {
+  const nlohmann::json s = run_world("external_objects_visual", 20.0);
   const auto& tracker = s["object_tracker"];
   const auto& gt = s["pps"]["parts"]["l_forearm"];
   const auto& vis = s["pps_vision"]["parts"]["l_forearm_vision"];
@@ -52,22 +54,12 @@ TEST(ExternalObjectsVisual, VisualLearnerIsCloseToTheGroundTruthLearner) {
   EXPECT_LT(cmp["mean_abs_activation_difference"].get<double>(), 0.05);
   ASSERT_GT(cmp["taxels_with_offsets"].get<int>(), 0);
   EXPECT_LT(std::abs(cmp["offset_difference_m"].get<double>()), 0.02);
-  EXPECT_TRUE(std::filesystem::exists(out / "pps_compare.json"));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::temp_directory_path() / "periskin_external_objects_visual" /
+                                      "pps_compare.json"));
 }
 
 TEST(DoubleTouchVisual, MarkerLearnerTrainsOnTheSameTouches) {
-  world::WorldSpec spec = world::load_world_file(source_dir() / "worlds/double_touch_visual.yaml");
-  spec.duration = 12.0;
-  const auto out = std::filesystem::temp_directory_path() / "periskin_double_touch_visual";
-  std::filesystem::remove_all(out);
-  std::filesystem::create_directories(out);
-  nlohmann::json s;
-  {
-    runner::Simulation sim(spec, out);
-    sim.run(spec.duration);
-    sim.finish();
-    s = sim.summary()["plugins"];
-  }
+  const nlohmann::json s = run_world("double_touch_visual", 12.0);
   const auto& tracker = s["marker_tracker"];
   const auto& gt = s["pps"]["parts"]["l_forearm"];
   const auto& vis = s["pps_vision"]["parts"]["l_forearm_vision"];
