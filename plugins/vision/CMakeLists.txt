@@ -1,4 +1,4 @@
-# plugins/vision: marker_tracker (HSV colour marker) and object_tracker (motion detection,
+# plugins/vision: marker_tracker (HSV colour marker) and object_tracker (background differencing,
 # CamShift, stereo triangulation, Kalman filter), both publishing vision/<instance>/markers
 # and vision/<instance>/sources (README.md).
 periskin_add_plugin(NAME vision

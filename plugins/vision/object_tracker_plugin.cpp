@@ -1,5 +1,5 @@
 // object_tracker: generic moving-object tracking in the eye cameras (paper Table 3, learning
-// from external objects): motion detection by frame differencing, CamShift on a hue
+// from external objects): motion detection by background differencing, CamShift on a hue
 // histogram initialised from the motion blob, stereo triangulation and a constant-velocity
 // Kalman filter giving position and velocity in the robot root frame.
 //
@@ -257,6 +257,6 @@ class ObjectTrackerPlugin : public plugin::Plugin {
 };
 
 PERISKIN_PLUGIN(ObjectTrackerPlugin, "object_tracker",
-                "tracks a moving object in both eye images (frame differencing, CamShift, stereo, Kalman filter)")
+                "tracks a moving object in both eye images (background differencing, CamShift, stereo, Kalman filter)")
 
 }  // namespace periskin::plugins
