@@ -65,6 +65,16 @@ class ConfigureContext : public ContextBase {
     if (!world_.has_robot(name)) params_.fail(param, "the name of a robot in the world");
     return world_.robot(name);
   }
+  /// The string parameter `param` naming another plugin instance of `type` in this world
+  /// ("" when not given); a located error when the world has no such instance.
+  std::string instance_param(const std::string& param, const std::string& type) const {
+    const std::string name = params_.get_string(param);
+    if (name.empty()) return name;
+    for (const auto& p : spec_.plugins) {
+      if (p.name == name && p.type == type) return name;
+    }
+    params_.fail(param, "the instance name of a " + type + " plugin of this world ('" + name + "' is none)");
+  }
   /// A random stream unique to this plugin instance (and sub-stream name), from the seed.
   core::RngStream rng(const std::string& stream = "") const {
     return core::RngStream(spec_.seed, "plugin/" + instance_name() + "/" + stream);

@@ -352,8 +352,19 @@ SimRobot::SimRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world, Sim
     }
     disabled.insert({std::min(ia, ib), std::max(ia, ib)});
   }
+  std::set<std::pair<int, int>> only;
+  for (const auto& [a, b] : o.self_collision_pairs) {
+    const int ia = model.find_link(a), ib = model.find_link(b);
+    if (ia < 0 || ib < 0) {
+      throw core::InputError(who + ": self-collision pair names unknown link '" + (ia < 0 ? a : b) + "'");
+    }
+    if (ia == ib) throw core::InputError(who + ": self-collision pair '" + a + "' names one link twice");
+    only.insert({std::min(ia, ib), std::max(ia, ib)});
+  }
   s.may_collide.assign(n_bodies, std::vector<char>(n_bodies, 0));
-  if (o.self_collision) {
+  if (o.self_collision && !only.empty()) {
+    for (const auto& [a, b] : only) s.may_collide[a][b] = s.may_collide[b][a] = 1;
+  } else if (o.self_collision) {
     for (std::size_t a = 0; a < n_bodies; ++a) {
       for (std::size_t b = a + 1; b < n_bodies; ++b) {
         int x = static_cast<int>(a), y = static_cast<int>(b);

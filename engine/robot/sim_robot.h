@@ -67,6 +67,9 @@ struct SimRobotOptions {
   /// collide (1: only parent-child; the official iCub needs 3).
   int self_collision_min_joint_distance = 1;
   std::vector<std::pair<std::string, std::string>> disabled_collision_pairs;  // by link name
+  /// With self_collision on and this list non-empty, only these link pairs (by name) collide
+  /// with each other (e.g. a fingertip and the forearm it touches in double-touch).
+  std::vector<std::pair<std::string, std::string>> self_collision_pairs;
   double collision_margin = 0.001;           // m; set before any AABB is computed
   int max_hull_vertices = 128;               // meshes with more distinct vertices are simplified
   double friction = 0.8;

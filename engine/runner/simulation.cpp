@@ -1,7 +1,10 @@
 #include "engine/runner/simulation.h"
+#include "engine/runner/scenario_summary.h"
 
 #include <algorithm>
 #include <thread>
+
+#include <time.h>
 
 #include "engine/core/error.h"
 #include "engine/world/yaml_reader.h"
@@ -133,11 +136,20 @@ void Simulation::step() {
   }
 }
 
+namespace {
+double thread_cpu_time_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+}  // namespace
+
 void Simulation::run(double duration, bool realtime, const ProgressFn& progress) {
   // A real robot lives in wall-clock time.
   realtime = realtime || spec_.mode == world::RunMode::kRealRobot;
   const int64_t end_step = static_cast<int64_t>(std::llround(duration / spec_.physics.time_step));
   const auto start = Clock::now();
+  const double start_cpu = thread_cpu_time_s();
   const double start_sim = world_->time();
   auto last_report = start;
   while (world_->step_count() < end_step) {
@@ -156,6 +168,7 @@ void Simulation::run(double duration, bool realtime, const ProgressFn& progress)
     }
   }
   wall_time_s_ += std::chrono::duration<double>(Clock::now() - start).count();
+  cpu_time_s_ += thread_cpu_time_s() - start_cpu;
   if (progress) {
     progress(world_->time(), end_step * spec_.physics.time_step,
              wall_time_s_ > 0 ? (world_->time() - start_sim) / wall_time_s_ : 0.0);
@@ -183,6 +196,10 @@ nlohmann::json Simulation::summary() const {
   j["sim_time_s"] = world_->time();
   j["wall_time_s"] = wall_time_s_;
   j["realtime_factor"] = wall_time_s_ > 0 ? world_->time() / wall_time_s_ : 0.0;
+  // The simulation loop is one thread: its CPU time is the speed on one dedicated core,
+  // whatever else the machine runs.
+  j["cpu_time_s"] = cpu_time_s_;
+  j["cpu_realtime_factor"] = cpu_time_s_ > 0 ? world_->time() / cpu_time_s_ : 0.0;
   j["bus_messages"] = bus_.published();
   nlohmann::json plugins = nlohmann::json::object();
   for (const auto& inst : instances_) {
@@ -197,6 +214,8 @@ nlohmann::json Simulation::summary() const {
     plugins[inst.spec->name] = p;
   }
   j["plugins"] = plugins;
+  const nlohmann::json scenario = scenario_summary(plugins, world_->time());
+  for (const auto& [key, value] : scenario.items()) j[key] = value;
   return j;
 }
 

@@ -73,6 +73,7 @@ class Simulation {
   std::vector<Instance> instances_;   // world-file order
   std::vector<Instance*> order_;      // execution order (priority, then file order)
   double wall_time_s_ = 0.0;
+  double cpu_time_s_ = 0.0;  ///< CPU time of the thread that ran the steps
   bool finished_ = false;
 };
 

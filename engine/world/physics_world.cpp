@@ -125,6 +125,8 @@ robot::SimRobot& PhysicsWorld::add_robot(const RobotSpec& spec,
   options.locked_joints = spec.locked_joints;
   options.control_mode = spec.control == "pd" ? robot::ControlMode::kPdTorque : robot::ControlMode::kMotor;
   options.time_step = spec_.time_step / spec_.substeps;
+  options.self_collision = spec.self_collision;
+  options.self_collision_pairs = spec.self_collision_pairs;
   auto sim = std::make_unique<robot::SimRobot>(model, impl_->world, options);
   const auto& links = sim->model().links;
   for (int i = 0; i < static_cast<int>(links.size()); ++i) {

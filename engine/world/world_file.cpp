@@ -92,7 +92,7 @@ ShapeSpec parse_shape(const MapReader& obj, const Located& at) {
 
 RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
   MapReader m(at, {"name", "urdf", "position", "rpy", "rpy_deg", "fixed_base", "initial_joints",
-                   "locked_joints", "control", "stimulus_frames"});
+                   "locked_joints", "control", "stimulus_frames", "self_collision"});
   RobotSpec r;
   r.name = m.get("name").as_string();
   if (r.name.empty()) m.at("name").fail("a non-empty name");
@@ -128,6 +128,22 @@ RobotSpec parse_robot(const Located& at, const fs::path& base_dir) {
       if (f.has("radius")) sf.radius = f.at("radius").as_double(1e-4, 1.0, "m");
       f.finish();
       r.stimulus_frames.push_back(sf);
+    }
+  }
+  if (m.has("self_collision")) {
+    const Located sc = m.at("self_collision");
+    if (sc.node.IsScalar()) {
+      r.self_collision = sc.as_bool();
+    } else if (sc.node.IsSequence()) {
+      r.self_collision = true;
+      for (size_t i = 0; i < sc.node.size(); ++i) {
+        const std::vector<std::string> pair = sc.element(sc.node[i], i).as_strings(16);
+        if (pair.size() != 2) sc.element(sc.node[i], i).fail("a pair of link names [link_a, link_b]");
+        r.self_collision_pairs.emplace_back(pair[0], pair[1]);
+      }
+      if (r.self_collision_pairs.empty()) sc.fail("true, false or a non-empty list of link-name pairs");
+    } else {
+      sc.fail("true, false or a list of link-name pairs [[link_a, link_b], ...]");
     }
   }
   m.finish();

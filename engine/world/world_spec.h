@@ -70,6 +70,10 @@ struct RobotSpec {
   std::vector<std::string> locked_joints;
   std::string control = "motor";  ///< "motor" (Bullet joint motors) or "pd" (PD torques)
   std::vector<StimulusFrameSpec> stimulus_frames;
+  /// Collisions between the robot's own links: off by default; `true` for every pair more
+  /// than one movable joint apart, or a list of link-name pairs that alone collide.
+  bool self_collision = false;
+  std::vector<std::pair<std::string, std::string>> self_collision_pairs;
 };
 
 struct PluginSpec {

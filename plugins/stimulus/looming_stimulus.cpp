@@ -44,6 +44,9 @@
 //   size                 [min, max] m radius (sphere, cylinder, capsule) or half edge (box);
 //                                     cylinders and capsules are 2 x size long ([0.02, 0.04])
 //   stimulus             bool         mark the objects as skin stimuli           (true)
+//   controller           string       a controller instance whose choices are recorded
+//                                     (reaching: did the object touch the part the PPS
+//                                     activation selected?); "" = none            ("")
 // Topics out: stimulus/events (msgs::ObjectEvent: "spawned", "landed", "contact",
 //   "retreating", "removed", with the object's position).
 // Records, per approach (summary.json `approaches`, and <out>/<instance>_approaches.csv):
@@ -52,11 +55,14 @@
 //   moving target point (ray cast, minus the object's extent along the ray; 0 on contact); min_target_distance_m:
 //   the same to the target point; contact: the object touched the part's link (physics
 //   contacts); robot_contact: it touched any link of the robot; speed_mps / measured_speed_mps;
-//   landing_offset_m (landing point to target). <out>/<instance>_distances.csv: t, approach,
+//   landing_offset_m (landing point to target). With `controller`: selected_part (the part
+//   of the controller's first active command during the approach, "" if none) and
+//   selected_contact (the object touched that part's link). <out>/<instance>_distances.csv: t, approach,
 //   distance to the part at 100 Hz, and its plot <out>/<instance>_distances.png.
 #include <cmath>
 #include <sstream>
 
+#include "engine/bus/msgs/controller_state.h"
 #include "engine/bus/msgs/object_event.h"
 #include "engine/core/atomic_file.h"
 #include "engine/plugin/registry.h"
@@ -117,6 +123,9 @@ class LoomingStimulus : public plugin::Plugin {
     s.add("size", ParamType::kDoubleList, "[min, max] radius or half edge")
         .unit("m").range(0.001, 1).def_node(YAML::Load("[0.02, 0.04]"));
     s.add("stimulus", ParamType::kBool, "mark the objects as skin stimuli").def(true);
+    s.add("controller", ParamType::kString,
+          "controller instance whose selected body part is recorded per approach ('' = none)")
+        .def(std::string(""));
     return s;
   }
 
@@ -189,6 +198,10 @@ class LoomingStimulus : public plugin::Plugin {
     events_ = ctx.bus().advertise<msgs::ObjectEvent>("stimulus/events");
     prefix_ = ctx.instance_name();
     next_start_ = start_delay_;
+    controller_ = ctx.instance_param("controller", "controller");
+    if (!controller_.empty()) {
+      controller_states_ = ctx.bus().subscribe<msgs::ControllerState>("controller/" + controller_ + "/state");
+    }
   }
 
   void pre_step(plugin::PreStepContext& ctx) override {
@@ -239,9 +252,18 @@ class LoomingStimulus : public plugin::Plugin {
   }
 
   void post_step(plugin::PostStepContext& ctx) override {
+    std::vector<bus::Envelope<msgs::ControllerState>> states;
+    if (controller_states_.valid()) states = controller_states_.take();
     if (!current_) return;
     const auto& w = ctx.world();
     Approach& a = records_.back();
+    for (const auto& e : states) {
+      if (e.msg->active && a.selected_part.empty() && e.stamp.t >= a.t_start) {
+        a.selected_part = e.msg->part;
+        const robot::SimRobot& r = w.robot(robot_);
+        if (r.kinematics().has_frame(e.msg->frame)) a.selected_body = part_body(w, r, e.msg->frame);
+      }
+    }
     const Target& tg = targets_[a.target];
     const Pose X_WO = w.pose(a.id);
     const Vec3 c = X_WO.translation();
@@ -259,6 +281,9 @@ class LoomingStimulus : public plugin::Plugin {
       const world::BodyId other = cp.a == a.id ? cp.b : (cp.b == a.id ? cp.a : -1);
       if (other < 0) continue;
       if (other == tg.body) touching = true;
+      if (other == a.selected_body && a.selected_body >= 0 && !a.selected_contact) {
+        a.selected_contact = true;
+      }
       if (w.info(other).kind == world::BodyKind::kRobotLink && w.info(other).robot == robot_) touching_robot = true;
     }
     if (touching) {
@@ -328,6 +353,10 @@ class LoomingStimulus : public plugin::Plugin {
                       {"measured_speed_mps", measured_speed(a)},
                       {"landing_offset_m", a.landing_offset},
                       {"completed", a.completed}});
+      if (!controller_.empty()) {
+        list.back()["selected_part"] = a.selected_part;
+        list.back()["selected_contact"] = a.selected_contact;
+      }
     }
     return {{"approaches", list},
             {"count", records_.size()},
@@ -353,6 +382,9 @@ class LoomingStimulus : public plugin::Plugin {
     double landing_offset = 0.0;
     double min_distance = 1e300, min_target_distance = 1e300;
     bool contact = false, robot_contact = false, completed = false;
+    std::string selected_part;          ///< the controller's choice (with `controller`)
+    world::BodyId selected_body = -1;   ///< the link of its frame
+    bool selected_contact = false;
   };
   struct Sample {
     double t;
@@ -450,6 +482,8 @@ class LoomingStimulus : public plugin::Plugin {
   Phase phase_ = Phase::kApproach;
   double phase_t0_ = 0.0, next_start_ = 0.0, next_sample_ = 0.0;
   std::vector<Sample> samples_;
+  std::string controller_;
+  bus::Subscription<msgs::ControllerState> controller_states_;
 };
 
 PERISKIN_PLUGIN(LoomingStimulus, "looming",

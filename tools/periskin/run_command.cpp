@@ -1,4 +1,5 @@
-// periskin run WORLD.yaml [--seed N] [--duration SEC] [--out DIR] [--realtime] [--no-progress]
+// periskin run WORLD.yaml [--seed N] [--duration SEC] [--out DIR] [--set INST.PARAM=VALUE]...
+//                         [--realtime] [--real-robot] [--no-progress]
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/runner/simulation.h"
 #include "engine/world/world_file.h"
+#include "engine/world/world_override.h"
 #include "tools/periskin/command.h"
 
 namespace periskin::cli {
@@ -19,6 +21,7 @@ struct RunOptions {
   std::optional<uint64_t> seed;
   std::optional<double> duration;
   std::string out;
+  std::vector<std::string> overrides;
   bool realtime = false;
   bool no_progress = false;
   bool real_robot = false;
@@ -36,6 +39,7 @@ void print_progress(double t, double end, double rtf) {
 
 int run(const RunOptions& o) {
   world::WorldSpec spec = world::load_world_file(o.world);
+  for (const auto& a : o.overrides) world::apply_param_override(spec, a);
   if (o.seed) spec.seed = *o.seed;
   if (o.duration) spec.duration = *o.duration;
   if (o.real_robot) spec.mode = world::RunMode::kRealRobot;
@@ -53,7 +57,8 @@ int run(const RunOptions& o) {
   std::cout << "periskin: " << sim.spec().name << ": " << summary["steps"] << " steps, "
             << summary["sim_time_s"].get<double>() << " s simulated in "
             << summary["wall_time_s"].get<double>() << " s ("
-            << summary["realtime_factor"].get<double>() << "x real time)\n"
+            << summary["realtime_factor"].get<double>() << "x real time; "
+            << summary["cpu_realtime_factor"].get<double>() << "x on one core's CPU time)\n"
             << "results: " << std::filesystem::absolute(out).lexically_normal().string() << "\n";
   return 0;
 }
@@ -66,6 +71,9 @@ CommandAction setup(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0e6));
   app.add_option("--out", o->out,
                  "output folder (default: the world's outputs.dir, else out/<world name>)");
+  app.add_option("--set", o->overrides,
+                 "override a plugin parameter: INSTANCE.PARAM=VALUE (YAML value; repeatable), "
+                 "e.g. --set ctl.behaviour=off");
   app.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock");
   app.add_flag("--real-robot", o->real_robot,
                "real-robot mode: no physics, paced to the wall clock; an adapter plugin (yarp) "
@@ -73,6 +81,7 @@ CommandAction setup(CLI::App& app) {
   app.add_flag("--no-progress", o->no_progress, "no progress bar (it is shown only on a terminal)");
   app.footer(
       "Writes summary.json (world, seed, steps, sim_time_s, wall_time_s, realtime_factor, "
+      "cpu_time_s, cpu_realtime_factor, "
       "plugins) and every plugin's outputs into the output folder.\n"
       "Exit codes: 0 success, 2 bad input (world file, arguments), 1 other failure.");
   return [o] { return run(*o); };
