@@ -3,7 +3,9 @@
 // with the controller off, reaching, and tactile-motor learning by double touch; and the
 // same world and seed giving the same summary. Each test is one ctest entry (see
 // tests/CMakeLists.txt): avoidance, controller_off and reaching need the model that
-// scenarios.external_objects_learning writes (a ctest fixture).
+// scenarios.external_objects_learning writes (a ctest fixture). Speed is printed, not
+// asserted (speed belongs to benchmarks): summary.json reports realtime_factor and
+// cpu_realtime_factor.
 #include <gtest/gtest.h>
 
 #include "engine/runner/simulation.h"
@@ -63,7 +65,6 @@ TEST(scenarios, ExternalObjectsLearning) {
   }
   EXPECT_TRUE(std::filesystem::exists(learned_model()));
   EXPECT_TRUE(std::filesystem::exists(out_dir("external_objects_learning") / "pps_landscapes"));
-  EXPECT_GE(s["cpu_realtime_factor"].get<double>(), 5.0);
 }
 
 TEST(scenarios, AvoidanceKeepsTheMarginOfSafety) {
@@ -89,7 +90,6 @@ TEST(scenarios, AvoidanceKeepsTheMarginOfSafety) {
   }
   EXPECT_TRUE(std::filesystem::exists(out_dir("avoidance") / "timeline.png"));
   EXPECT_TRUE(std::filesystem::exists(out_dir("avoidance") / "timeline.csv"));
-  EXPECT_GE(s["cpu_realtime_factor"].get<double>(), 5.0);
 }
 
 TEST(scenarios, SameApproachesTouchWithTheControllerOff) {
@@ -110,7 +110,6 @@ TEST(scenarios, ReachingTouchesTheSelectedBodyPart) {
   std::cout << "reaching: " << r.dump() << "\n";
   EXPECT_GE(r["approaches"].get<int>(), 40);
   EXPECT_GE(r["success_rate"].get<double>(), 0.90) << r.dump(1);
-  EXPECT_GE(s["cpu_realtime_factor"].get<double>(), 5.0);
 }
 
 TEST(scenarios, DoubleTouchLearnsATactileMotorMarginWithoutOffset) {
@@ -128,7 +127,6 @@ TEST(scenarios, DoubleTouchLearnsATactileMotorMarginWithoutOffset) {
     ++checked;
   }
   EXPECT_GE(checked, 4);
-  EXPECT_GE(s["cpu_realtime_factor"].get<double>(), 5.0);
 }
 
 TEST(scenarios, SameWorldAndSeedGiveTheSameSummary) {

@@ -17,7 +17,7 @@
 # loom_distances.png, ctl_speed.png, timeline.csv and timeline.png (Figs 10/11).
 name: avoidance
 seed: 7
-duration: 330.0        # 44 approaches of ~7.3 s end by ~325 s (seed 7)
+duration: 265.0        # 45 approaches end by ~257 s (seed 7)
 physics:
   time_step: 0.001
   substeps: 1
@@ -89,3 +89,4 @@ plugins:
       taxels: [l_forearm/231, l_forearm/39, r_hand/112]
       controller: ctl
       threshold: 0.4
+      plot_window_s: [0, 45]   # the first six approaches, as Figs 10/11

@@ -9,7 +9,7 @@
 # Outputs: as worlds/avoidance.yaml.
 name: reaching
 seed: 7
-duration: 330.0        # 44 approaches of ~7.3 s end by ~325 s (seed 7)
+duration: 295.0        # 45 approaches end by ~285 s (seed 7)
 physics:
   time_step: 0.001
   substeps: 1
@@ -40,10 +40,10 @@ plugins:
       pause_s: 1.5           # the arm returns home between approaches (idle 1 s + 0.9 s)
       start_distance: [0.25, 0.35]
       cone_half_angle_deg: 30
-      landing_radius: 0.02
+      landing_radius: 0.01
       speed: [0.1, 0.2]
       motion: approach_retreat
-      hold_s: 1.0
+      hold_s: 1.5            # time for the arm to close the gap
       stop_distance: 0.02    # stops 2 cm short of the skin: the arm must reach it
       shapes: [box, cylinder, capsule]   # unseen in learning (the paper's toy octopus)
       size: [0.02, 0.03]
@@ -81,3 +81,4 @@ plugins:
       taxels: [l_forearm/231, l_forearm/39, r_hand/112]
       controller: ctl
       threshold: 0.4
+      plot_window_s: [0, 45]   # the first six approaches, as Figs 10/11

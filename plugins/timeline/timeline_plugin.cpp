@@ -15,6 +15,7 @@
 //   pps_prefix  string       topic prefix of the learner                          ("pps")
 //   controller  string       controller instance ('' = none)                       ("")
 //   threshold   double       line drawn on the activation panels [0, 1]           (0.4)
+//   plot_window_s  [start, end] s  time span drawn ([] = the whole run; the CSV has all) ([])
 // Output: <out>/<instance>.csv — t, taxel, distance_m (nearest stimulus D, empty when none
 //   is in the field), activation, part_contact (0/1), taxel_contact (0/1),
 //   controller_speed_mps, controller_active (0/1) — one row per taxel per update; and
@@ -44,6 +45,8 @@ class TimelinePlugin : public plugin::Plugin {
     s.add("pps_prefix", ParamType::kString, "topic prefix of the PPS learner").def(std::string("pps"));
     s.add("controller", ParamType::kString, "controller instance ('' = none)").def(std::string(""));
     s.add("threshold", ParamType::kDouble, "activation threshold drawn").range(0, 1).def(0.4);
+    s.add("plot_window_s", ParamType::kDoubleList, "[start, end] drawn ([] = the whole run)")
+        .unit("s").range(0, 1e7).def_node(YAML::Load("[]"));
     return s;
   }
 
@@ -51,6 +54,10 @@ class TimelinePlugin : public plugin::Plugin {
     const auto& P = ctx.params();
     instance_ = ctx.instance_name();
     threshold_ = P.get_double("threshold");
+    window_ = P.get_doubles("plot_window_s");
+    if (!window_.empty() && (window_.size() != 2 || window_[0] >= window_[1])) {
+      P.fail("plot_window_s", "[] or [start, end] with start < end");
+    }
     const std::string prefix = P.get_string("pps_prefix");
     for (const auto& t : P.get_strings("taxels")) {
       const size_t slash = t.rfind('/');
@@ -136,8 +143,15 @@ class TimelinePlugin : public plugin::Plugin {
     core::write_file_atomic(csv, csv_.str());
     std::ostringstream th;
     th << threshold_;
-    runner::run_plot_script("pps_timeline.py", {csv.string(), (ctx.output_dir() / (instance_ + ".png")).string(),
-                                                "--threshold", th.str()});
+    std::vector<std::string> args = {csv.string(), (ctx.output_dir() / (instance_ + ".png")).string(),
+                                     "--threshold", th.str()};
+    if (!window_.empty()) {
+      for (const std::string& a : {std::string("--tmin"), std::to_string(window_[0]), std::string("--tmax"),
+                                   std::to_string(window_[1])}) {
+        args.push_back(a);
+      }
+    }
+    runner::run_plot_script("pps_timeline.py", args);
   }
 
   nlohmann::json summary() const override {
@@ -180,6 +194,7 @@ class TimelinePlugin : public plugin::Plugin {
 
   std::string instance_, controller_;
   double threshold_ = 0.4, last_t_ = -1.0;
+  std::vector<double> window_;
   std::vector<Taxel> taxels_;
   std::map<std::string, Part> parts_;
   bus::Subscription<msgs::ControllerState> states_;

@@ -3,7 +3,7 @@
 stimulus distance D over time with the controller's speed shaded (top), and the taxel's
 activation with the threshold line and the skin contacts of its part shaded (bottom).
 
-usage: pps_timeline.py TIMELINE.csv OUT.png [--threshold 0.4]
+usage: pps_timeline.py TIMELINE.csv OUT.png [--threshold 0.4] [--tmin S] [--tmax S]
 """
 import argparse
 import csv
@@ -35,6 +35,8 @@ def main():
     ap.add_argument("data")
     ap.add_argument("out")
     ap.add_argument("--threshold", type=float, default=0.4)
+    ap.add_argument("--tmin", type=float, default=-math.inf)
+    ap.add_argument("--tmax", type=float, default=math.inf)
     a = ap.parse_args()
     need = ["t", "taxel", "distance_m", "activation", "part_contact", "controller_speed_mps"]
     rows = {}
@@ -44,7 +46,8 @@ def main():
         if missing:
             sys.exit(f"{a.data}: missing columns {missing} (columns: {r.fieldnames})")
         for row in r:
-            rows.setdefault(row["taxel"], []).append(row)
+            if a.tmin <= float(row["t"]) <= a.tmax:
+                rows.setdefault(row["taxel"], []).append(row)
     if not rows:
         sys.exit(f"{a.data}: no rows")
     n = len(rows)
