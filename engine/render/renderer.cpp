@@ -255,7 +255,6 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
               static_cast<float>(l_C.z()));
   glUniform1f(im.u_ambient, scene.light.ambient);
   glUniform1f(im.u_diffuse, scene.light.diffuse);
-  glUniform1i(im.u_lighting, scene.lighting ? 1 : 0);
   stats_.items = 0;
   stats_.triangles = 0;
   for (const SceneItem& item : scene.items) {
@@ -271,6 +270,7 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
     glBindVertexArray(g.vao);
     if (!g.coloured) glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
     glUniform1i(im.u_faceted, g.faceted ? 1 : 0);
+    glUniform1i(im.u_lighting, scene.lighting && item.lit ? 1 : 0);
     glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
     ++stats_.items;
     stats_.triangles += g.count / 3;

@@ -25,6 +25,9 @@ struct SceneItem {
   Pose X_WG = Pose::Identity();
   Eigen::Vector4f rgba{1, 1, 1, 1};
   bool visible = true;
+  /// false: drawn unlit (its colour exactly, as with Scene::lighting off), e.g. the viewer's
+  /// taxel markers, whose colours encode values.
+  bool lit = true;
 };
 
 /// A directional light: `direction_W` points from the scene towards the light (any length).

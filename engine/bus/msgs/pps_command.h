@@ -5,7 +5,12 @@
 //           "learning_off"   stop learning (exploitation): nothing is buffered or counted
 //           "clear_buffers"  drop every buffered sample, keep the counts
 //           "reset"          drop every buffered sample and every count (the model forgets)
-//   part    "" = every part of the learner, else one skin part name
+//           "save"           write the model now to `path` (atomic; the model file format)
+//           "load"           replace the model by the file at `path` (ours or the original
+//                            .ini); it must hold the learner's parts with the same
+//                            representatives, else the command is refused with a warning
+//   part    "" = every part of the learner, else one skin part name (ignored by save/load)
+//   path    save/load: a model file; relative paths are in the run's output folder
 #pragma once
 
 #include <string>
@@ -18,7 +23,9 @@ struct PpsCommand {
   static constexpr const char* kType = "periskin.msgs.PpsCommand";
   std::string action;
   std::string part;
+  std::string path;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PpsCommand, action, part)
+// Recordings made before `path` existed still load (missing fields take their defaults).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PpsCommand, action, part, path)
 
 }  // namespace periskin::msgs

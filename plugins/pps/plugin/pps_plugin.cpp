@@ -449,9 +449,55 @@ class PpsPlugin : public plugin::Plugin {
       learner_->clear_buffers();
     } else if (c.action == "reset") {
       learner_->reset(true);
+    } else if (c.action == "save" || c.action == "load") {
+      save_or_load(c);
     } else {
-      core::log().warn("{}: unknown command '{}' ignored (learning_on, learning_off, clear_buffers, reset)",
+      core::log().warn("{}: unknown command '{}' ignored (learning_on, learning_off, clear_buffers, reset, save, load)",
                        instance_, c.action);
+    }
+  }
+
+  // Commands "save" and "load" (msgs::PpsCommand): the model to or from a file at run time.
+  // A load must keep every configured part with the same representatives in the same order
+  // (the parts' indices into the model stay valid); buffers are cleared after a load.
+  void save_or_load(const msgs::PpsCommand& c) {
+    if (c.path.empty()) {
+      core::log().warn("{}: command '{}' without a path ignored", instance_, c.action);
+      return;
+    }
+    const std::filesystem::path f = std::filesystem::path(c.path).is_relative() ? output_dir_ / c.path
+                                                                                  : std::filesystem::path(c.path);
+    try {
+      if (c.action == "save") {
+        if (f.has_parent_path()) std::filesystem::create_directories(f.parent_path());
+        pps::save_model(model_, f, {{"learned_by", "periskin pps plugin"}, {"instance", instance_},
+                                    {"initial_model", model_source_}, {"saved_by", "command save"}});
+        core::log().info("{}: model saved to {}", instance_, f.string());
+        return;
+      }
+      pps::PpsModel loaded = pps::load_model_any(f);
+      for (const auto& p : parts_) {
+        const int li = loaded.part_index(p.name);
+        bool same = li == p.model_index;
+        if (same) {
+          const auto& a = loaded.parts()[static_cast<size_t>(li)].taxels;
+          const auto& b = model_.parts()[static_cast<size_t>(p.model_index)].taxels;
+          same = a.size() == b.size();
+          for (size_t k = 0; same && k < a.size(); ++k) same = a[k].id == b[k].id;
+        }
+        if (!same) {
+          core::log().warn("{}: load {} refused: part '{}' is missing or has other representatives",
+                           instance_, f.string(), p.name);
+          return;
+        }
+      }
+      model_ = std::move(loaded);
+      model_.update_caches();
+      learner_->clear_buffers();
+      model_source_ = f.string();
+      core::log().info("{}: model loaded from {}", instance_, f.string());
+    } catch (const core::Error& e) {
+      core::log().warn("{}: command '{}' failed: {}", instance_, c.action, e.what());
     }
   }
 
