@@ -17,6 +17,7 @@
 #include "engine/core/error.h"
 #include "engine/runner/simulation.h"
 #include "engine/world/world_file.h"
+#include "plugins/pps/events_csv.h"
 #include "plugins/pps/model_file.h"
 #include "tests/support/test_paths.h"
 
@@ -72,7 +73,7 @@ struct RunResult {
 };
 
 RunResult run_world(const std::filesystem::path& world, const std::filesystem::path& out,
-              const std::vector<std::pair<double, std::string>>& commands = {}) {
+              const std::vector<std::pair<double, msgs::PpsCommand>>& commands = {}) {
   auto spec = world::load_world_file(world);
   runner::Simulation sim(spec, out);
   auto ev = sim.bus().subscribe<msgs::PpsLearningEvent>("pps/mc/learning_events");
@@ -83,7 +84,7 @@ RunResult run_world(const std::filesystem::path& world, const std::filesystem::p
   size_t next_cmd = 0;
   while (sim.world().time() < spec.duration - 1e-9) {
     while (next_cmd < commands.size() && commands[next_cmd].first <= sim.world().time() + 1e-9) {
-      cmd.publish({commands[next_cmd].second, ""});
+      cmd.publish(commands[next_cmd].second);
       ++next_cmd;
     }
     sim.step();
@@ -162,11 +163,36 @@ TEST_F(pps_plugin, LearningOffChangesNoCount) {
   // The same through the command topic: off at the start, on again before the second throw
   // lands (only the second one trains, with the samples buffered after the command).
   const auto dir2 = out_dir("command");
-  const RunResult c = run_world(write_world(dir2, 2, ""), dir2, {{0.0, "learning_off"}});
+  const RunResult c = run_world(write_world(dir2, 2, ""), dir2, {{0.0, {"learning_off"}}});
   EXPECT_TRUE(c.events.empty());
   const auto dir3 = out_dir("command_on");
-  const RunResult d = run_world(write_world(dir3, 2, ""), dir3, {{0.0, "learning_off"}, {5.0, "learning_on"}});
+  const RunResult d = run_world(write_world(dir3, 2, ""), dir3, {{0.0, {"learning_off"}}, {5.0, {"learning_on"}}});
   EXPECT_EQ(d.events.size(), 1u);
+}
+
+TEST_F(pps_plugin, SaveAndLoadCommandsAtRunTime) {
+  // save: after the first of two throws the file holds that throw's counts only.
+  const auto dir = out_dir("save_command");
+  run_world(write_world(dir, 2, ""), dir, {{5.0, {"save", "", "after_one.json"}}});
+  const pps::PpsModel one = pps::load_model(dir / "after_one.json");
+  const pps::PpsModel two = pps::load_model(dir / "pps_model.json");
+  EXPECT_GT(total(one, true), 0u);
+  EXPECT_GT(total(two, true), total(one, true));
+  // load: an empty learner with learning off takes the saved model and activates at once.
+  const auto dir2 = out_dir("load_command");
+  const RunResult r = run_world(write_world(dir2, 1, "      learning: false\n"), dir2,
+                                {{0.0, {"load", "", (dir / "pps_model.json").string()}}});
+  const pps::PpsModel loaded = pps::load_model(dir2 / "pps_model.json");
+  EXPECT_EQ(total(loaded, true), total(two, true));
+  EXPECT_EQ(total(loaded, false), total(two, false));
+  double max_a = 0.0;
+  for (const auto& x : r.activations) max_a = std::max(max_a, x.activation[0]);
+  EXPECT_GT(max_a, 0.3);
+  // A model without the learner's part is refused: the model stays empty.
+  const auto dir3 = out_dir("load_refused");
+  pps::save_model(pps::make_single_taxel_model(), dir3 / "other.json");
+  run_world(write_world(dir3, 1, "      learning: false\n"), dir3, {{0.0, {"load", "", "other.json"}}});
+  EXPECT_EQ(total(pps::load_model(dir3 / "pps_model.json"), true), 0u);
 }
 
 TEST_F(pps_plugin, SavedModelReloadsAndSeedsANewRun) {
