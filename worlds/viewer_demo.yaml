@@ -10,7 +10,7 @@ name: viewer_demo
 seed: 1
 duration: 1.0e6
 physics:
-  time_step: 0.001
+  time_step: 0.002   # 500 Hz: the demo runs closer to real time on a small machine
   substeps: 2
 robots:
   - name: icub
@@ -24,17 +24,17 @@ robots:
       r_shoulder_roll: 0.5236
       r_elbow: 0.7854
       neck_pitch: -0.4
-      neck_yaw: 0.3
+      neck_yaw: 0.15
 objects:
   - name: ball
     sphere: {radius: 0.025}
-    position: [-0.30, -0.12, 0.12]
+    position: [-0.288, 0.024, 0.127]   # 0.22 m out along the normal of l_forearm taxel 205
     motion: kinematic
     color: [0.9, 0.15, 0.1, 1]
     stimulus: true
   - name: cube
     box: {size: [0.04, 0.04, 0.04]}
-    position: [-0.30, -0.30, 0.05]
+    position: [-0.30, 0.20, 0.05]
     motion: kinematic
     color: [0.1, 0.7, 0.2, 1]
     stimulus: true
@@ -59,5 +59,5 @@ plugins:
     priority: 2
     params: {parts: [l_forearm], behaviour: avoid}
   - type: camera
-    rate_hz: 10
+    rate_hz: 5
     params: {depth: false}

@@ -1,5 +1,5 @@
 // periskin view WORLD.yaml [--seed N] [--out DIR] [--size WxH] [--speed S] [--paused]
-//   [--script FILE] [--screenshot FILE --after SEC] [--log FILE] [--fps] [--plot PART/ID ...]
+//   [--script FILE] [--screenshot FILE --after SEC] [--log FILE] [--fps] [--frames N] [--plot PART/ID ...]
 //   [--cones] [--no-panels] [--max-fps F] [--camera-target X Y Z] [--camera-distance M]
 //   [--camera-yaw DEG] [--camera-pitch DEG]
 // The interactive viewer (tools/viewer, docs/viewer.md).
@@ -34,6 +34,8 @@ CommandAction setup(CLI::App& app) {
       ->needs(shot);
   app.add_option("--log", o->log, "JSON Lines log: one object per frame (time, fps, objects, activations)");
   app.add_flag("--fps", o->print_fps, "print the frame rate every 2 s");
+  app.add_option("--frames", o->frames, "close after this many frames (e.g. to measure the frame rate with --paused)")
+      ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));
   app.add_option("--max-fps", o->max_fps, "frame-rate cap (default 60; 0 = none)")->check(CLI::Range(0.0, 1000.0));
   app.add_option("--plot", o->plot, "taxels PART/ID to plot (and show receptive fields of, with --cones)");
   app.add_flag("--cones", o->cones, "draw the receptive-field cones of the plotted taxels");

@@ -78,6 +78,16 @@ std::vector<ScriptEvent> parse_input_script(const std::string& text, const std::
       e.kind = ScriptEvent::Kind::kMouseMove;
       e.u = number(w[2], where, line, "a pixel u");
       e.v = number(w[3], where, line, "a pixel v");
+    } else if (k == "mouse_down_at" || k == "mouse_move_at") {
+      const bool down = k == "mouse_down_at";
+      if (down) want(5, 6, "<t> mouse_down_at <x> <y> <z> [left|right|middle]");
+      else want(5, 5, "<t> mouse_move_at <x> <y> <z>");
+      e.kind = down ? ScriptEvent::Kind::kMouseDown : ScriptEvent::Kind::kMouseMove;
+      e.at_world_point = true;
+      e.x = number(w[2], where, line, "a world x in m");
+      e.y = number(w[3], where, line, "a world y in m");
+      e.z = number(w[4], where, line, "a world z in m");
+      if (w.size() == 6) e.button = button_of(w[5], where, line);
     } else if (k == "mouse_up") {
       want(2, 3, "<t> mouse_up [left|right|middle]");
       e.kind = ScriptEvent::Kind::kMouseUp;
@@ -105,7 +115,7 @@ std::vector<ScriptEvent> parse_input_script(const std::string& text, const std::
       want(2, 2, "<t> close");
       e.kind = ScriptEvent::Kind::kClose;
     } else {
-      fail(where, line, "expected an event (mouse_down, mouse_move, mouse_up, key, select, screenshot, close), got '" + k + "'");
+      fail(where, line, "expected an event (mouse_down, mouse_move, mouse_down_at, mouse_move_at, mouse_up, key, select, screenshot, close), got '" + k + "'");
     }
     events.push_back(std::move(e));
   }

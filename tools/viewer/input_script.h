@@ -6,6 +6,8 @@
 //   <t> mouse_down <u> <v> [left|right|middle]   press a button at window pixel (u, v)
 //   <t> mouse_move <u> <v>                        move the cursor (drags while pressed)
 //   <t> mouse_up [left|right|middle]              release
+//   <t> mouse_down_at <x> <y> <z> [button]        the same at the pixel where the world point
+//   <t> mouse_move_at <x> <y> <z>                 (m, W) is seen now (camera-independent)
 //   <t> key <name>                                a key press (docs/viewer.md: space, n, r,
 //                                                 c, h, p, q, a, e, o, l, plus, minus, f12)
 //   <t> select <part>/<id>                        select a taxel (plot + receptive field)
@@ -26,6 +28,9 @@ enum class MouseButton { kLeft = 0, kRight = 1, kMiddle = 2 };
 
 struct ScriptEvent {
   enum class Kind { kMouseDown, kMouseMove, kMouseUp, kKey, kSelect, kScreenshot, kClose };
+  /// mouse_down_at / mouse_move_at: (u, v) is where p_W projects when the event fires.
+  bool at_world_point = false;
+  double x = 0.0, y = 0.0, z = 0.0;  ///< p_W (m)
   double t = 0.0;  ///< s, simulated
   Kind kind = Kind::kClose;
   double u = 0.0, v = 0.0;  ///< window pixels

@@ -162,7 +162,7 @@ class Viewer {
     auto last = t0;
     auto last_fps_print = t0;
     int64_t frames_since_print = 0;
-    while (!glfwWindowShouldClose(window_) && !close_requested_) {
+    while (!glfwWindowShouldClose(window_) && !close_requested_ && (o_.frames <= 0 || frames_ < o_.frames)) {
       glfwPollEvents();
       const auto now = Clock::now();
       const double wall_dt = std::chrono::duration<double>(now - last).count();
@@ -300,6 +300,14 @@ class Viewer {
 
   /// Steps the simulation for one frame; fires due script events.
   void advance(double wall_dt) {
+    if (reset_requested_) {
+      reset_requested_ = false;
+      std::vector<std::string> selected;
+      for (const auto& p : plots_) selected.push_back(overlay_->label(p.taxel));
+      build_simulation();
+      plots_.clear();
+      for (const auto& s : selected) select(s, false);
+    }
     const auto t0 = Clock::now();
     const double dt = sim_->world().time_step();
     const double frame_budget_s = o_.max_fps > 0 ? 1.0 / o_.max_fps : 1.0 / 30.0;
@@ -308,6 +316,7 @@ class Viewer {
     if (egl_in_use_) glfwMakeContextCurrent(nullptr);
     while (true) {
       if (fire_due_events()) break;  // a screenshot or close waits for this frame's draw
+      if (reset_requested_) break;
       const bool want = step_once_ || (playing_ && (speed_ <= 0.0 || sim_budget_ >= dt * 0.5));
       if (!want) break;
       if (seconds_since(t0) > frame_budget_s) break;
@@ -337,13 +346,20 @@ class Viewer {
         return true;
       }
       ++next_event_;
+      double u = e.u, v = e.v;
+      if (e.at_world_point) {
+        bool ok = false;
+        const ImVec2 s = to_screen(Vec3(e.x, e.y, e.z), &ok);
+        u = s.x;
+        v = s.y;
+      }
       switch (e.kind) {
         case ScriptEvent::Kind::kMouseDown:
-          cursor_ = {e.u, e.v};
-          mouse_down(e.button, e.u, e.v, /*ctrl=*/false);
+          cursor_ = {u, v};
+          mouse_down(e.button, u, v, /*ctrl=*/false);
           break;
         case ScriptEvent::Kind::kMouseMove:
-          mouse_move(e.u, e.v);
+          mouse_move(u, v);
           break;
         case ScriptEvent::Kind::kMouseUp:
           mouse_up(e.button);
@@ -390,11 +406,7 @@ class Viewer {
       playing_ = false;
       step_once_ = true;
     } else if (k == "r") {
-      std::vector<std::string> selected;
-      for (const auto& p : plots_) selected.push_back(overlay_->label(p.taxel));
-      build_simulation();
-      plots_.clear();
-      for (const auto& s : selected) select(s, false);
+      reset_requested_ = true;  // at the start of the next advance(), outside any drawing
     } else if (k == "c") {
       cones_ = !cones_;
     } else if (k == "h") {
@@ -606,6 +618,8 @@ class Viewer {
     }
     make_window_current();
     glfwSwapInterval(0);
+    glfwGetFramebufferSize(window_, &fb_w_, &fb_h_);  // for script events before the first frame
+    glfwGetWindowSize(window_, &win_w_, &win_h_);
     glfwSetWindowUserPointer(window_, this);
     glfwSetMouseButtonCallback(window_, on_mouse_button);
     glfwSetCursorPosCallback(window_, on_cursor);
@@ -928,7 +942,13 @@ class Viewer {
     j["max_activation"] = act;
     j["max_pressure"] = pr;
     nlohmann::json sel = nlohmann::json::object();
-    for (const auto& p : plots_) sel[overlay_->label(p.taxel)] = overlay_->activation(p.taxel);
+    for (const auto& p : plots_) {
+      Vec3 q, n;
+      overlay_->taxel_W(w, p.taxel, q, n);
+      sel[overlay_->label(p.taxel)] = {{"activation", overlay_->activation(p.taxel)},
+                                       {"p_W", {q.x(), q.y(), q.z()}},
+                                       {"n_W", {n.x(), n.y(), n.z()}}};
+    }
     j["selected"] = sel;
     nlohmann::json ctl = nlohmann::json::object();
     for (const auto& c : controllers_) ctl[c.instance] = {{"behaviour", c.behaviour}, {"mode", c.mode}};
@@ -962,6 +982,7 @@ class Viewer {
   size_t next_event_ = 0;
   bool frame_event_pending_ = false;
   bool close_requested_ = false;
+  bool reset_requested_ = false;
   std::string save_screenshot_next_frame_;
   int screenshot_count_ = 0;
 

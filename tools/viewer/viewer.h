@@ -28,6 +28,7 @@ struct ViewerOptions {
   std::filesystem::path screenshot;  ///< with after_s: one capture, then close
   double after_s = 0.0;              ///< simulated s
   std::filesystem::path log;         ///< JSON Lines, one object per frame
+  int64_t frames = 0;                ///< > 0: close after this many frames (benchmarks)
   std::vector<std::string> plot;     ///< taxels "<part>/<id>" selected at start
   bool cones = false;                ///< receptive fields of selected taxels
   // Camera (orbit_camera.h); unset = framed on the skin (or the robots) automatically.

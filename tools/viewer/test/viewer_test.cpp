@@ -69,9 +69,17 @@ TEST(OrbitCamera, PanMovesTheTargetWithTheCursorAndZoomScalesTheDistance) {
 TEST(InputScript, ParsesEveryEventKind) {
   const auto ev = parse_input_script(
       "# a drag\n0.5 mouse_down 10 20\n0.6 mouse_move 30.5 40 # comment\n\n0.7 mouse_up\n"
-      "0.7 mouse_down 1 2 right\n0.8 key space\n1 select l_forearm/205\n1.5 screenshot a.png\n2 close\n",
+      "0.7 mouse_down 1 2 right\n0.8 key space\n1 select l_forearm/205\n1.5 screenshot a.png\n2 close\n"
+      "2 mouse_down_at 0.1 -0.2 0.3 middle\n2 mouse_move_at 1 2 3\n",
       "s.txt");
-  ASSERT_EQ(ev.size(), 8u);
+  ASSERT_EQ(ev.size(), 10u);
+  EXPECT_TRUE(ev[8].at_world_point);
+  EXPECT_EQ(ev[8].kind, ScriptEvent::Kind::kMouseDown);
+  EXPECT_EQ(ev[8].button, MouseButton::kMiddle);
+  EXPECT_DOUBLE_EQ(ev[8].y, -0.2);
+  EXPECT_EQ(ev[9].kind, ScriptEvent::Kind::kMouseMove);
+  EXPECT_DOUBLE_EQ(ev[9].z, 3.0);
+  EXPECT_FALSE(ev[0].at_world_point);
   EXPECT_EQ(ev[0].kind, ScriptEvent::Kind::kMouseDown);
   EXPECT_DOUBLE_EQ(ev[0].t, 0.5);
   EXPECT_DOUBLE_EQ(ev[0].v, 20.0);
@@ -103,6 +111,7 @@ TEST(InputScript, BadLinesAreLocatedErrors) {
   EXPECT_NE(message("1 mouse_up sideways\n").find("expected a mouse button"), std::string::npos);
   EXPECT_NE(message("-1 close\n").find("expected a time >= 0"), std::string::npos);
   EXPECT_NE(message("1 select 205\n").find("expected <part>/<id>"), std::string::npos);
+  EXPECT_NE(message("1 mouse_move_at 1 2 z\n").find("s.txt:1: expected a world z in m, got 'z'"), std::string::npos);
   EXPECT_THROW(read_input_script("/nonexistent/script.txt"), core::InputError);
 }
 
