@@ -346,6 +346,25 @@ TEST_F(ViewerXvfb, XdotoolDragsTheBallInTheRealWindowAndKeyQCloses) {
   EXPECT_LT(end, 0.12) << "xdotool's drag should have brought the ball about 15 cm closer";
 }
 
+TEST_F(ViewerXvfb, ScreenshotAfterSecondsSavesOnePictureThenCloses) {
+  const auto dir = kArtifacts / "screenshot_after";
+  std::filesystem::remove_all(dir);
+  const auto shot = dir / "view.png";
+  const auto r = run_command(env() + kCli + " view " + quoted((source_dir() / "worlds/viewer_demo.yaml").string()) +
+                                 " --size 480x320 --speed 0 --screenshot " + quoted(shot.string()) +
+                                 " --after 0.1 --log " + quoted((dir / "log.jsonl").string()) + " --out " +
+                                 quoted((dir / "out").string()),
+                             120);
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("screenshot " + shot.string() + " (t = 0.100 s)"), std::string::npos) << r.output;
+  const render::ColorImage img = render::read_png(shot);
+  EXPECT_EQ(img.width, 480);
+  EXPECT_EQ(img.height, 320);
+  const auto log = read_log(dir / "log.jsonl");
+  ASSERT_FALSE(log.empty());
+  EXPECT_NEAR(log.back()["t"].get<double>(), 0.1, 1e-9);  // closed right after the capture
+}
+
 TEST(Viewer, AnUnreachableDisplayAndNoDisplayEndWithOneClearMessage) {
   const auto dir = kArtifacts / "no_display";
   const test::TestWorld w = test::write_test_world(dir / "world");
