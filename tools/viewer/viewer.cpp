@@ -436,8 +436,8 @@ class Viewer {
   void set_behaviour(const std::string& b, int only = -1) {
     for (size_t i = 0; i < controllers_.size(); ++i) {
       if (only >= 0 && static_cast<size_t>(only) != i) continue;
+      // The shown behaviour comes back on controller/<instance>/state (a round trip).
       controllers_[i].pub.publish(msgs::ControllerBehaviour{b});
-      controllers_[i].behaviour = b;
     }
   }
 
@@ -840,7 +840,7 @@ class Viewer {
       if (ImGui::Button("forget")) l.pub.publish(msgs::PpsCommand{"reset", ""});
       ImGui::SameLine();
       static char path[512] = "";
-      if (path[0] == 0) std::snprintf(path, sizeof path, "%s", (out_ / "viewer_model.json").string().c_str());
+      if (path[0] == 0) std::snprintf(path, sizeof path, "%s", std::filesystem::absolute(out_ / "viewer_model.json").lexically_normal().string().c_str());
       if (ImGui::Button("save")) l.pub.publish(msgs::PpsCommand{"save", "", path});
       ImGui::SameLine();
       if (ImGui::Button("load")) l.pub.publish(msgs::PpsCommand{"load", "", path});

@@ -346,12 +346,16 @@ TEST_F(ViewerXvfb, XdotoolDragsTheBallInTheRealWindowAndKeyQCloses) {
   EXPECT_LT(end, 0.12) << "xdotool's drag should have brought the ball about 15 cm closer";
 }
 
-TEST_F(ViewerXvfb, ScreenshotAfterSecondsSavesOnePictureThenCloses) {
+TEST_F(ViewerXvfb, ScreenshotAfterSecondsSavesOnePictureThenClosesAndKeysSteerTheWorld) {
   const auto dir = kArtifacts / "screenshot_after";
   std::filesystem::remove_all(dir);
   const auto shot = dir / "view.png";
+  // Keys on the way: o (every controller off, over the bus) and l (learning on).
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "keys.txt") << "0.02 key o\n0.04 key l\n";
   const auto r = run_command(env() + kCli + " view " + quoted((source_dir() / "worlds/viewer_demo.yaml").string()) +
-                                 " --size 480x320 --speed 0 --screenshot " + quoted(shot.string()) +
+                                 " --size 480x320 --speed 0 --script " + quoted((dir / "keys.txt").string()) +
+                                 " --screenshot " + quoted(shot.string()) +
                                  " --after 0.1 --log " + quoted((dir / "log.jsonl").string()) + " --out " +
                                  quoted((dir / "out").string()),
                              120);
@@ -363,6 +367,11 @@ TEST_F(ViewerXvfb, ScreenshotAfterSecondsSavesOnePictureThenCloses) {
   const auto log = read_log(dir / "log.jsonl");
   ASSERT_FALSE(log.empty());
   EXPECT_NEAR(log.back()["t"].get<double>(), 0.1, 1e-9);  // closed right after the capture
+  EXPECT_EQ(log.front()["controllers"]["ctl"]["behaviour"], "avoid");
+  EXPECT_EQ(log.front()["learning"]["pps"], false);
+  // The controller's own state messages report the behaviour it was switched to.
+  EXPECT_EQ(log.back()["controllers"]["ctl"]["behaviour"], "off");
+  EXPECT_EQ(log.back()["learning"]["pps"], true);
 }
 
 TEST(Viewer, AnUnreachableDisplayAndNoDisplayEndWithOneClearMessage) {
