@@ -16,6 +16,7 @@ set_property(GLOBAL APPEND PROPERTY PERISKIN_CLI_LIBS periskin_yarp_wire)
 
 # Unit tests (label unit) and the longer loopback tests (label slow).
 file(GLOB periskin_yarp_test_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
+list(REMOVE_ITEM periskin_yarp_test_support ${CMAKE_CURRENT_SOURCE_DIR}/test/support/child_process.cpp)
 file(GLOB periskin_yarp_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
 file(GLOB periskin_yarp_slow_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_slow_test.cpp)
 if(periskin_yarp_slow_tests)
@@ -58,4 +59,10 @@ if(PERISKIN_BUILD_TESTS)
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_sim_slow_test.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_real_slow_test.cpp
     LIBS periskin_yarp_wire LABELS slow)
+  # `periskin yarp-read` / `yarp-rpc` as processes against ports of the test (a few seconds).
+  periskin_add_gtest(NAME yarp_cli_test
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/yarp_cli_test.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/support/child_process.cpp
+    LIBS periskin_yarp_wire LABELS integration)
+  add_dependencies(yarp_cli_test periskin_cli)
 endif()

@@ -16,9 +16,9 @@ namespace {
 
 CommandAction setup_yarp_nameserver(CLI::App& app) {
   auto options = std::make_shared<yarp::NameServerOptions>();
-  app.add_option("--port", options->port, "TCP port to listen on (YARP's default is 10000)")
+  app.add_option("--port", options->port, "TCP port to listen on (YARP's default is 10000; 0: a free one, printed)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 65535));
+      ->check(CLI::Range(0, 65535));
   app.add_option("--host", options->host, "address to listen on and to register for itself")
       ->capture_default_str();
   return [options]() -> int {
