@@ -8,7 +8,8 @@
 // Phase: PostStep at rate_hz (default 50 Hz).
 // Topics out, per part: skin/<part>/proximity (msgs::SkinProximity), skin/<part>/stimuli
 //   (msgs::SkinStimuli), skin/<part>/pressure (msgs::SkinPressure), skin/<part>/contacts
-//   (msgs::SkinContacts).
+//   (msgs::SkinContacts); the last two not with publish_touch: false (real-robot mode, where
+//   an adapter publishes the robot's own skin on those topics).
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -74,6 +75,8 @@ class SkinPlugin : public plugin::Plugin {
     s.add("latency", ParamType::kDouble, "outputs are published this long after they are sensed")
         .unit("s").range(0.0, 10.0).def(0.0);
     s.add("publish_stimuli", ParamType::kBool, "publish skin/<part>/stimuli").def(true);
+    s.add("publish_touch", ParamType::kBool,
+          "publish skin/<part>/{pressure,contacts} (false: a real robot's adapter publishes them)").def(true);
     return s;
   }
 
@@ -96,6 +99,7 @@ class SkinPlugin : public plugin::Plugin {
     prox.point = P.get_string("stimulus_point") == "nearest" ? skin::StimulusPoint::kNearest : skin::StimulusPoint::kCenter;
     prox.relative_velocity = P.get_string("stimulus_velocity") == "relative";
     prox.states = P.get_bool("publish_stimuli");
+    const bool publish_touch = P.get_bool("publish_touch");
     skin::TouchOptions touch;
     touch.contact_radius = P.get_double("contact_radius");
     touch.gain = P.get_double("pressure_gain");
@@ -172,8 +176,10 @@ class SkinPlugin : public plugin::Plugin {
       for (const auto& t : part.layout->taxels()) part.representative[static_cast<size_t>(t.id)] = t.representative;
       part.proximity_pub = ctx.bus().advertise<msgs::SkinProximity>("skin/" + name + "/proximity");
       if (prox.states) part.stimuli_pub = ctx.bus().advertise<msgs::SkinStimuli>("skin/" + name + "/stimuli");
-      part.pressure_pub = ctx.bus().advertise<msgs::SkinPressure>("skin/" + name + "/pressure");
-      part.contacts_pub = ctx.bus().advertise<msgs::SkinContacts>("skin/" + name + "/contacts");
+      if (publish_touch) {
+        part.pressure_pub = ctx.bus().advertise<msgs::SkinPressure>("skin/" + name + "/pressure");
+        part.contacts_pub = ctx.bus().advertise<msgs::SkinContacts>("skin/" + name + "/contacts");
+      }
       exclude_.push_back(part.attach.body);
       parts_.push_back(std::move(part));
     }
@@ -258,8 +264,8 @@ class SkinPlugin : public plugin::Plugin {
       for (auto& it : pending_.front().items) {
         it.part->proximity_pub.publish(std::move(it.prox));
         if (it.part->stimuli_pub.valid()) it.part->stimuli_pub.publish(std::move(it.states));
-        it.part->pressure_pub.publish(std::move(it.pressure));
-        it.part->contacts_pub.publish(std::move(it.contacts));
+        if (it.part->pressure_pub.valid()) it.part->pressure_pub.publish(std::move(it.pressure));
+        if (it.part->contacts_pub.valid()) it.part->contacts_pub.publish(std::move(it.contacts));
       }
       pending_.pop_front();
     }

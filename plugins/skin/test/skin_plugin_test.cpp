@@ -192,6 +192,20 @@ TEST(skin_plugin, LatencyDelaysEveryOutputByWholeUpdates) {
   for (size_t i = 0; i < late.size(); ++i) EXPECT_EQ(late[i], now[i]) << i;
 }
 
+// publish_touch: false (real-robot mode, the robot's own skin comes from an adapter): the
+// same proximity, but no pressure or contact messages although the ball lands on the slab.
+TEST(skin_plugin, PublishTouchFalseLeavesPressureAndContactsToTheAdapter) {
+  int with_touch = 0, without_touch = 0;
+  nlohmann::json summary;
+  const auto now = proximity_dump(write_world("touch_on", kDropObjects, ""), &with_touch);
+  const auto off = proximity_dump(write_world("touch_off", kDropObjects, "      publish_touch: false\n"), &without_touch,
+                                  &summary);
+  EXPECT_EQ(with_touch, 50);
+  EXPECT_EQ(without_touch, 0);
+  EXPECT_EQ(off, now);
+  EXPECT_GT(summary["parts"]["slab"]["contact_events"].get<int>(), 0);  // still sensed, not published
+}
+
 TEST(skin_plugin, DeadTaxelsReadZero) {
   nlohmann::json summary;
   const auto file = write_world("dead", kDropObjects, "      dead_fraction: 1.0\n");
