@@ -59,6 +59,14 @@ if(PERISKIN_BUILD_TESTS)
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_sim_slow_test.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_real_slow_test.cpp
     LIBS periskin_yarp_wire LABELS slow)
+  # End to end with separate processes (our name server, `periskin run`, `periskin yarp-read`
+  # and `yarp-rpc`; the test process plays the real robot): they run the `periskin` executable.
+  periskin_add_gtest(NAME yarp_process_slow_test
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_processes_sim_slow_test.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/adapter/adapter_processes_real_slow_test.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/support/child_process.cpp
+    LIBS periskin_yarp_wire LABELS slow)
+  add_dependencies(yarp_process_slow_test periskin_cli)
   # `periskin yarp-read` / `yarp-rpc` as processes against ports of the test (a few seconds).
   periskin_add_gtest(NAME yarp_cli_test
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/yarp_cli_test.cpp

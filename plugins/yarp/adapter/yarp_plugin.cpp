@@ -3,13 +3,16 @@
 // (real-robot mode). Everything is documented in plugins/yarp/README.md ("The adapter
 // plugin"); the wire protocol is periskin_yarp_wire.
 //
-// Phases: PreStep (apply queued commands / inject measured state), PostStep (publish), at
-// rate_hz. Network I/O runs on the wire library's threads: a phase only drains bounded
+// Phases: Reset (real mode: the robot's first encoders, waiting at most startup_wait_s),
+// PreStep (apply queued commands / inject measured state), PostStep (publish), at rate_hz. Network I/O runs on the wire library's threads: a phase only drains bounded
 // queues and hands messages to non-blocking writers, so a slow or dead peer never blocks
 // the physics loop.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "engine/bus/msgs/controller_behaviour.h"
 #include "engine/bus/msgs/joint_states.h"
@@ -78,6 +81,9 @@ class YarpPlugin : public plugin::Plugin {
         .choices({"avoid", "reach", "off"}).def(std::string("avoid"));
     s.add("output", ParamType::kString, "real mode: what the controller's output is sent as")
         .choices({"aggreg", "velocity", "both"}).def(std::string("both"));
+    s.add("startup_wait_s", ParamType::kDouble,
+          "real mode: at reset, wait this long for the robot's first encoders (the posture the other plugins start from)")
+        .unit("s").range(0, 60).def(2.0);
     return s;
   }
 
@@ -93,6 +99,7 @@ class YarpPlugin : public plugin::Plugin {
     threshold_ = P.get_double("aggreg_threshold");
     output_ = P.get_string("output");
     behaviour_ = P.get_string("behaviour");
+    startup_wait_s_ = P.get_double("startup_wait_s");
 
     options_.host = P.get_string("host");
     options_.advertise_host = P.get_string("advertise_host");
@@ -141,6 +148,31 @@ class YarpPlugin : public plugin::Plugin {
     } catch (const std::exception& e) {
       throw core::InputError("plugin '" + ctx.instance_name() + "' (yarp): " + e.what());
     }
+  }
+
+  // Real mode: the robot's posture before the other plugins reset (the controller's home is
+  // the posture at its reset), waiting at most startup_wait_s for every joint part.
+  void reset(plugin::ResetContext& ctx) override {
+    if (!real_ || joints_.empty()) return;
+    robot::SimRobot& robot = ctx.world().robot(robot_name_);
+    Eigen::VectorXd q = robot.joint_positions();
+    std::vector<bool> got(joints_.size(), false);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(startup_wait_s_);
+    for (;;) {
+      read_encoders(q, got);
+      if (std::all_of(got.begin(), got.end(), [](bool g) { return g; })) break;
+      if (std::chrono::steady_clock::now() >= deadline) {
+        for (std::size_t i = 0; i < joints_.size(); ++i) {
+          if (!got[i]) {
+            core::log().warn("yarp: no encoders from {}/{}/state:o within {} s; the run starts from the model's posture for it",
+                             robot_prefix_, joints_[i].map.part(), startup_wait_s_);
+          }
+        }
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (std::any_of(got.begin(), got.end(), [](bool g) { return g; })) robot.reset_joint_positions(q);
   }
 
   void pre_step(plugin::PreStepContext& ctx) override {
@@ -373,10 +405,11 @@ class YarpPlugin : public plugin::Plugin {
 
   // --- real robot ----------------------------------------------------------------------------
 
-  void inject_measurements(world::PhysicsWorld& world, robot::SimRobot& robot) {
-    Eigen::VectorXd q = robot.joint_positions();
-    bool changed = false;
-    for (auto& j : joints_) {
+  /// The newest encoders of every joint part into q (degrees to the model's dofs); got[i]
+  /// becomes true for the parts that had a well-formed message.
+  void read_encoders(Eigen::VectorXd& q, std::vector<bool>& got) {
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      auto& j = joints_[i];
       std::optional<yarp::Message> latest;
       while (auto m = j.in->read()) latest = std::move(m), ++encoders_read_;
       if (!latest) continue;
@@ -391,8 +424,15 @@ class YarpPlugin : public plugin::Plugin {
         continue;
       }
       j.map.from_degrees(deg, q);
-      changed = true;
+      got[i] = true;
     }
+  }
+
+  void inject_measurements(world::PhysicsWorld& world, robot::SimRobot& robot) {
+    Eigen::VectorXd q = robot.joint_positions();
+    std::vector<bool> got(joints_.size(), false);
+    read_encoders(q, got);
+    const bool changed = std::any_of(got.begin(), got.end(), [](bool g) { return g; });
     if (changed) {
       // Injection makes the measured positions the targets: keep the velocity commands a
       // controller gave (at its own rate) so that they are still sent in PostStep.
@@ -556,7 +596,7 @@ class YarpPlugin : public plugin::Plugin {
 
   bool real_ = false;
   std::string robot_name_, prefix_, robot_prefix_, output_, skin_events_port_;
-  double threshold_ = 0.0;
+  double threshold_ = 0.0, startup_wait_s_ = 2.0;
   yarp::PortOptions options_;
   std::vector<JointPart> joints_;
   std::vector<SkinPart> skins_;

@@ -56,7 +56,8 @@ TEST(YarpAdapterReal, ATestRobotDrivesTheSimulationAndReceivesCommands) {
       "name_server_port: " + std::to_string(ns->port()) +
           ", joint_parts: [torso, left_arm],"
           " skin_parts: [left_hand, left_forearm, right_hand, right_forearm, right_upper_arm, torso],"
-          " pps_parts: [left_forearm], events_port: /robot/events:o, stimulus_objects: [ball]",
+          " pps_parts: [left_forearm], events_port: /robot/events:o, stimulus_objects: [ball],"
+          " startup_wait_s: 0",
       true,
       "  - name: ball\n    sphere: {radius: 0.05}\n    position: [0, 0, 3]\n    mass: 0.1\n"
       "    stimulus: true\n");
