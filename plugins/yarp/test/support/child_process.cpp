@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,6 +30,8 @@ ChildProcess::ChildProcess(const std::filesystem::path& exe, const std::vector<s
     throw std::runtime_error("fork failed");
   }
   if (pid_ == 0) {
+    // Dies with the test process too (a crash, or ctest's timeout killing it).
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     ::close(fd);

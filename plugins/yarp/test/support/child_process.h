@@ -1,6 +1,7 @@
 // A child process for the process-based end-to-end tests: fork/exec with stdout (and stderr)
-// captured into a file, and killed (SIGKILL after SIGTERM) when the object goes away, so a
-// failing test never leaves a `periskin run` or a name server behind.
+// captured into a file, and killed (SIGKILL after SIGTERM) when the object goes away, or by
+// the kernel when the test process dies (PR_SET_PDEATHSIG), so a failing or killed test
+// never leaves a `periskin run` or a name server behind.
 #pragma once
 
 #include <chrono>
