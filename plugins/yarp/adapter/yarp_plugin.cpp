@@ -81,6 +81,9 @@ class YarpPlugin : public plugin::Plugin {
         .choices({"avoid", "reach", "off"}).def(std::string("avoid"));
     s.add("output", ParamType::kString, "real mode: what the controller's output is sent as")
         .choices({"aggreg", "velocity", "both"}).def(std::string("both"));
+    s.add("max_command_deg_s", ParamType::kDouble,
+          "real mode: velocity commands of a part are scaled down so that no joint exceeds this; 0: no limit")
+        .unit("deg/s").range(0, 1000).def(30.0);
     s.add("startup_wait_s", ParamType::kDouble,
           "real mode: at reset, wait this long for the robot's first encoders (the posture the other plugins start from)")
         .unit("s").range(0, 60).def(2.0);
@@ -100,6 +103,7 @@ class YarpPlugin : public plugin::Plugin {
     output_ = P.get_string("output");
     behaviour_ = P.get_string("behaviour");
     startup_wait_s_ = P.get_double("startup_wait_s");
+    max_command_deg_s_ = P.get_double("max_command_deg_s");
 
     options_.host = P.get_string("host");
     options_.advertise_host = P.get_string("advertise_host");
@@ -204,6 +208,14 @@ class YarpPlugin : public plugin::Plugin {
         for (auto& j : joints_) {
           yarp::JointCommand c;
           c.values = j.map.to_degrees(v);
+          // Safety: no joint of the part above max_command_deg_s (the whole part's command
+          // scaled down, so the direction is kept).
+          double peak = 0;
+          for (double x : c.values) peak = std::max(peak, std::abs(x));
+          if (max_command_deg_s_ > 0 && peak > max_command_deg_s_) {
+            for (double& x : c.values) x *= max_command_deg_s_ / peak;
+            ++commands_limited_;
+          }
           if (j.out) j.out->write(yarp::encode_joint_command(c), stamp);
         }
       }
@@ -247,6 +259,7 @@ class YarpPlugin : public plugin::Plugin {
       j["skin_messages"] = skin_read_;
       j["skin_event_messages"] = skin_events_read_;
       j["stimulus_messages"] = stimuli_read_;
+      j["commands_limited"] = commands_limited_;
     } else {
       j["encoder_messages"] = encoders_written_;
       j["skin_messages"] = skin_written_;
@@ -596,7 +609,7 @@ class YarpPlugin : public plugin::Plugin {
 
   bool real_ = false;
   std::string robot_name_, prefix_, robot_prefix_, output_, skin_events_port_;
-  double threshold_ = 0.0, startup_wait_s_ = 2.0;
+  double threshold_ = 0.0, startup_wait_s_ = 2.0, max_command_deg_s_ = 30.0;
   yarp::PortOptions options_;
   std::vector<JointPart> joints_;
   std::vector<SkinPart> skins_;
@@ -617,7 +630,7 @@ class YarpPlugin : public plugin::Plugin {
   int next_contact_id_ = 0;
   int64_t behaviour_switches_ = 0, bad_commands_ = 0, bad_events_ = 0, commands_applied_ = 0;
   int64_t encoders_written_ = 0, skin_written_ = 0, skin_events_written_ = 0, aggreg_written_ = 0;
-  int64_t encoders_read_ = 0, skin_read_ = 0, skin_events_read_ = 0, stimuli_read_ = 0;
+  int64_t encoders_read_ = 0, skin_read_ = 0, skin_events_read_ = 0, stimuli_read_ = 0, commands_limited_ = 0;
 };
 
 PERISKIN_PLUGIN(YarpPlugin, "yarp", "YARP adapter: the simulator as an iCub, or a real iCub driving the simulation")

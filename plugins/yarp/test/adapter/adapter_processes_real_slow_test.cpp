@@ -327,6 +327,7 @@ TEST(YarpProcessesReal, ARobotProcessDrivesTheLabWorldAndReceivesTheControllersC
   EXPECT_EQ(max_quiet, 0.0) << "the arm was commanded before any stimulus";
   EXPECT_GT(active, 20);
   EXPECT_GT(max_active, 1.0) << "no velocity command while the learned threat approached (deg/s)";
+  EXPECT_LE(max_active, 30.0 + 1e-9) << "above the world's max_command_deg_s (default 30 deg/s)";
   // Aggregated PPS events for the original avoidance module, on the left forearm near the threat.
   int near_threat = 0;
   double max_activation = 0;
