@@ -2,8 +2,9 @@
 # left forearm with its right index fingertip (double_touch: IK postures, approach along the
 # taxel normal, hold, retreat); a red marker on the fingertip's nail (attach; purely visual,
 # collides: false) is seen by the eye cameras (30 Hz), found and triangulated by
-# marker_tracker, filtered, and followed by the gaze. Robot self-collision is on, so the
-# finger's touches are physics contacts the forearm skin feels (the learners' positives).
+# marker_tracker, filtered, and followed by the gaze. Robot self-collision between the
+# index finger and the left forearm is on, so the finger's touches are physics contacts
+# the forearm skin feels (the learners' positives).
 # Two learners on the same trials and seed:
 #   pps         from the fingertip itself (skin block `skin`: sources stimulus/touch/sources,
 #               the fingertip pad as double_touch publishes it), part l_forearm;
@@ -22,8 +23,7 @@ robots:
   - name: icub
     urdf: ../robots/icub/icub.urdf
     control: motor
-    self_collision: true
-    self_collision_min_joint_distance: 3
+    self_collision: [[r_hand_index, l_forearm]]   # the finger's touches are contacts
     initial_joints:   # home pose; head turned down and left, toward the left forearm (rad)
       l_shoulder_pitch: -0.5236
       l_shoulder_roll: 0.5236

@@ -123,10 +123,10 @@ robot::SimRobot& PhysicsWorld::add_robot(const RobotSpec& spec,
   options.X_WR = spec.X_WR;
   options.initial_positions = spec.initial_joints;
   options.locked_joints = spec.locked_joints;
-  options.self_collision = spec.self_collision;
-  options.self_collision_min_joint_distance = spec.self_collision_min_joint_distance;
   options.control_mode = spec.control == "pd" ? robot::ControlMode::kPdTorque : robot::ControlMode::kMotor;
   options.time_step = spec_.time_step / spec_.substeps;
+  options.self_collision = spec.self_collision;
+  options.self_collision_pairs = spec.self_collision_pairs;
   auto sim = std::make_unique<robot::SimRobot>(model, impl_->world, options);
   const auto& links = sim->model().links;
   for (int i = 0; i < static_cast<int>(links.size()); ++i) {

@@ -12,7 +12,8 @@
 //   points moved on by v_W to the update time; older than source_timeout_s: ignored).
 // Topics out, per part: skin/<part>/proximity (msgs::SkinProximity), skin/<part>/stimuli
 //   (msgs::SkinStimuli), skin/<part>/pressure (msgs::SkinPressure), skin/<part>/contacts
-//   (msgs::SkinContacts).
+//   (msgs::SkinContacts); the last two not with publish_touch: false (real-robot mode, where
+//   an adapter publishes the robot's own skin on those topics).
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -87,6 +88,8 @@ class SkinPlugin : public plugin::Plugin {
         .unit("s").range(0.0, 1e6).def(0.2);
     s.add("source_extrapolation", ParamType::kBool,
           "move each source on by its velocity from its message's time to the update time").def(true);
+    s.add("publish_touch", ParamType::kBool,
+          "publish skin/<part>/{pressure,contacts} (false: a real robot's adapter publishes them)").def(true);
     return s;
   }
 
@@ -109,6 +112,7 @@ class SkinPlugin : public plugin::Plugin {
     prox.point = P.get_string("stimulus_point") == "nearest" ? skin::StimulusPoint::kNearest : skin::StimulusPoint::kCenter;
     prox.relative_velocity = P.get_string("stimulus_velocity") == "relative";
     prox.states = P.get_bool("publish_stimuli");
+    const bool publish_touch = P.get_bool("publish_touch");
     skin::TouchOptions touch;
     touch.contact_radius = P.get_double("contact_radius");
     touch.gain = P.get_double("pressure_gain");
@@ -192,8 +196,10 @@ class SkinPlugin : public plugin::Plugin {
       for (const auto& t : part.layout->taxels()) part.representative[static_cast<size_t>(t.id)] = t.representative;
       part.proximity_pub = ctx.bus().advertise<msgs::SkinProximity>("skin/" + name + "/proximity");
       if (prox.states) part.stimuli_pub = ctx.bus().advertise<msgs::SkinStimuli>("skin/" + name + "/stimuli");
-      part.pressure_pub = ctx.bus().advertise<msgs::SkinPressure>("skin/" + name + "/pressure");
-      part.contacts_pub = ctx.bus().advertise<msgs::SkinContacts>("skin/" + name + "/contacts");
+      if (publish_touch) {
+        part.pressure_pub = ctx.bus().advertise<msgs::SkinPressure>("skin/" + name + "/pressure");
+        part.contacts_pub = ctx.bus().advertise<msgs::SkinContacts>("skin/" + name + "/contacts");
+      }
       exclude_.push_back(part.attach.body);
       parts_.push_back(std::move(part));
     }
@@ -283,8 +289,8 @@ class SkinPlugin : public plugin::Plugin {
       for (auto& it : pending_.front().items) {
         it.part->proximity_pub.publish(std::move(it.prox));
         if (it.part->stimuli_pub.valid()) it.part->stimuli_pub.publish(std::move(it.states));
-        it.part->pressure_pub.publish(std::move(it.pressure));
-        it.part->contacts_pub.publish(std::move(it.contacts));
+        if (it.part->pressure_pub.valid()) it.part->pressure_pub.publish(std::move(it.pressure));
+        if (it.part->contacts_pub.valid()) it.part->contacts_pub.publish(std::move(it.contacts));
       }
       pending_.pop_front();
     }
