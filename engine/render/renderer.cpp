@@ -1,5 +1,7 @@
 #include "engine/render/renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -75,7 +77,23 @@ struct GpuMesh {
   GLsizei count = 0;
   bool coloured = false;
   bool faceted = false;
+  Eigen::Vector3f center_G = Eigen::Vector3f::Zero();  // bounding sphere, for view culling
+  float radius = 0;
 };
+
+// Whether a sphere (centre p_C in the optical frame, radius r) can reach the image: against
+// the four side planes of the pinhole's view pyramid and the clip planes (conservative).
+bool sphere_in_view(const Vec3& p_C, double r, const CameraIntrinsics& K) {
+  if (p_C.z() + r <= K.near_clip || p_C.z() - r >= K.far_clip) return false;
+  // u >= 0: fx x + cx z >= 0; u <= w: fx x + (cx - w) z <= 0; likewise for v.
+  auto outside = [&](double a, double b, double x, double z) {  // a x + b z < -r |(a, b)|
+    return a * x + b * z < -r * std::hypot(a, b);
+  };
+  return !(outside(K.fx, K.cx, p_C.x(), p_C.z()) ||
+           outside(-K.fx, K.width - K.cx, p_C.x(), p_C.z()) ||
+           outside(K.fy, K.cy, p_C.y(), p_C.z()) ||
+           outside(-K.fy, K.height - K.cy, p_C.y(), p_C.z()));
+}
 
 }  // namespace
 
@@ -110,6 +128,18 @@ struct Renderer::Impl {
     g.coloured = !d.rgba.empty() && d.rgba.size() == d.positions.size();
     g.faceted = d.normals.size() != d.positions.size();
     const std::size_t n = d.positions.size();
+    if (n > 0) {
+      Eigen::Vector3f lo = d.positions[0], hi = d.positions[0];
+      for (const Eigen::Vector3f& p : d.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      g.center_G = 0.5f * (lo + hi);
+      for (const Eigen::Vector3f& p : d.positions) {
+        g.radius = std::max(g.radius, (p - g.center_G).norm());
+      }
+      g.radius *= 1.0001f;  // float rounding
+    }
     // Interleaved: position, normal (smooth meshes only), colour (coloured meshes only).
     const std::size_t normal_at = 3, rgba_at = g.faceted ? 3 : 6;
     const std::size_t stride = rgba_at + (g.coloured ? 4 : 0);
@@ -257,12 +287,17 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
   glUniform1f(im.u_diffuse, scene.light.diffuse);
   glUniform1i(im.u_lighting, scene.lighting ? 1 : 0);
   stats_.items = 0;
+  stats_.culled = 0;
   stats_.triangles = 0;
   for (const SceneItem& item : scene.items) {
     if (!item.visible || !item.mesh || item.mesh->indices.empty()) continue;
     GpuMesh& g = im.gpu(item.mesh, stats_.meshes_uploaded);
     // Pose composed in double, then rounded: float precision relative to the camera.
     const Pose X_CG = X_CW * item.X_WG;
+    if (!sphere_in_view(X_CG * g.center_G.cast<double>(), g.radius, view.intrinsics)) {
+      ++stats_.culled;
+      continue;
+    }
     const Eigen::Matrix4f M = X_CG.matrix().cast<float>();
     const Eigen::Matrix3f R = X_CG.linear().cast<float>();
     glUniformMatrix4fv(im.u_X_CG, 1, GL_FALSE, M.data());

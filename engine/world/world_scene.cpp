@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "engine/render/mesh_simplify.h"
 #include "engine/render/primitive_meshes.h"
 #include "engine/robot/sim_robot.h"
 
@@ -109,7 +110,9 @@ void WorldScene::rebuild(const PhysicsWorld& world) {
                 std::vector<Eigen::Vector3f> vertices;
                 vertices.reserve(tm.vertices.size());
                 for (const Vec3& p : tm.vertices) vertices.push_back(p.cast<float>());
-                return render::MeshData::faceted(vertices, tm.triangles, tm.vertex_rgba);
+                render::MeshData full = render::MeshData::faceted(vertices, tm.triangles, tm.vertex_rgba);
+                if (options_.mesh_max_error_m <= 0) return full;
+                return render::simplify_mesh(full, options_.mesh_max_error_m);
               });
               if (!tm.vertex_rgba.empty()) {
                 rgba = Eigen::Vector4d::Ones();

@@ -6,6 +6,9 @@
 // Colours of robot visuals: a mesh's per-vertex colours when it has them, else the URDF
 // material colour, else the mesh file's diffuse colour, else grey (0.7).
 //
+// Robot visual meshes may be simplified at build (WorldSceneOptions::mesh_max_error_m), for
+// cameras that need speed more than sub-pixel detail.
+//
 // update() before each render: new and removed objects are picked up, every pose is
 // refreshed. Meshes are built once and shared (their GPU copies are reused across updates).
 #pragma once
@@ -26,6 +29,10 @@ struct WorldSceneOptions {
   bool robots = true;
   /// Bodies (objects or "<robot>/<link>") not drawn.
   std::vector<std::string> hidden;
+  /// Level of detail of robot visual meshes: each is simplified once, at build, to within
+  /// this distance of the original (m; render::simplify_mesh, vertex clustering with a
+  /// strict bound); 0 = full resolution. Primitives are never simplified.
+  double mesh_max_error_m = 0.0;
 };
 
 class WorldScene {

@@ -20,11 +20,15 @@
 //   topic_prefix  string       topics are <prefix>/<camera>/{image,depth} (default "camera")
 //   hidden        string list  bodies not drawn (objects or "<robot>/<link>")
 //   lighting      bool         shade with a directional light (default true); false: flat colours
+//   mesh_max_error_m double m  level of detail of robot visual meshes: simplified once, at
+//                              configure, to within this distance (default 0.0005 = 0.5 mm,
+//                              under half a pixel at 0.25 m with fx = 257); 0 = full resolution
 // Output: msgs::Image on <prefix>/<camera>/image ("rgb8") and <prefix>/<camera>/depth
 // ("32FC1", z in m, 0 = background); see engine/bus/msgs/image.h.
 #include <chrono>
 #include <cstring>
 #include <memory>
+#include <vector>
 
 #include "engine/bus/msgs/image.h"
 #include "engine/core/error.h"
@@ -62,6 +66,9 @@ class CameraPlugin : public plugin::Plugin {
     s.add("topic_prefix", ParamType::kString, "topics <prefix>/<camera>/{image,depth}").def("camera");
     s.add("hidden", ParamType::kStringList, "bodies not drawn").def_node(YAML::Load("[]"));
     s.add("lighting", ParamType::kBool, "directional light; false: flat colours").def(true);
+    s.add("mesh_max_error_m", ParamType::kDouble,
+          "robot visual meshes simplified to within this distance (vertex clustering); 0: full resolution")
+        .unit("m").range(0.0, 0.1).def(0.0005);
     return s;
   }
 
@@ -146,6 +153,7 @@ class CameraPlugin : public plugin::Plugin {
     schedule_ = std::make_unique<runner::RateSchedule>(rate, w.time_step());
     world::WorldSceneOptions so;
     so.hidden = p.get_strings("hidden");
+    so.mesh_max_error_m = p.get_double("mesh_max_error_m");
     scene_ = std::make_unique<world::WorldScene>(so);
     // GL: a headless context of our own (fails here, at configure, with one clear message).
     // The runner locates only bad input; a machine without EGL is not bad input (exit 1), so
@@ -175,11 +183,18 @@ class CameraPlugin : public plugin::Plugin {
     scene_->scene().lighting = lighting_;
     const robot::SimRobot& robot = w.robot(robot_);
     const Pose X_WR = robot.root_pose();
-    for (Camera& c : cameras_) {
-      render::CameraView view;
-      view.intrinsics = c.d.intrinsics;
-      view.X_WC = w.frame_pose(robot_, c.d.frame) * c.d.X_FC;
-      renderer_->render(scene_->scene(), view, *c.target);
+    // All cameras first, then the read-backs: llvmpipe rasterizes one image on its threads
+    // while the next one's vertices are processed.
+    std::vector<render::CameraView> views(cameras_.size());
+    for (std::size_t i = 0; i < cameras_.size(); ++i) {
+      Camera& c = cameras_[i];
+      views[i].intrinsics = c.d.intrinsics;
+      views[i].X_WC = w.frame_pose(robot_, c.d.frame) * c.d.X_FC;
+      renderer_->render(scene_->scene(), views[i], *c.target);
+    }
+    for (std::size_t i = 0; i < cameras_.size(); ++i) {
+      Camera& c = cameras_[i];
+      const render::CameraView& view = views[i];
       msgs::Image m = header(c, view, X_WR);
       if (with_color_) {
         c.target->read_color(color_);

@@ -1,16 +1,21 @@
 // periskin bench render: stereo 320x240 colour + depth frame pairs per second on whatever
 // EGL gives (llvmpipe on a machine without a GPU), for
-//   icub_eyes       robots/icub in worlds/icub_cameras.yaml, through its own eye cameras;
-//   official_front  the official iCub model (../shared/reference, when present) with its
-//                   visual meshes, seen by a stereo pair 1 m in front of it;
+//   icub_eyes            robots/icub in worlds/icub_cameras.yaml, through its own eye cameras;
+//   official_front       the official iCub model (../shared/reference, when present) with its
+//                        visual meshes simplified as the camera plugin does by default
+//                        (mesh_max_error_m = 0.5 mm), seen by a stereo pair 1 m in front of it;
+//   official_front_full  the same at full resolution (mesh_max_error_m = 0): the baseline of
+//                        the simplification, ratio = official_front / official_front_full;
 // each with glibc's default malloc settings and with tune_malloc_for_llvmpipe() (the
 // same run: every configuration is measured in its own forked child, so one setting cannot
-// leak into the other), and the ratio. A pair = render left, read colour and depth, render
-// right, read colour and depth (what the camera plugin does per call).
+// leak into the other), and the ratio. A pair = render left, render right, read colour and
+// depth of both (what the camera plugin does per call). Every repeat runs pairs for about
+// 1.5 s x scale (at least 5 pairs).
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -43,7 +48,11 @@ fs::path shared_dir() {
 struct Setup {
   std::unique_ptr<world::PhysicsWorld> world;
   render::CameraView left, right;
+  double mesh_max_error_m = 0;
 };
+
+/// The camera plugin's default level of detail (plugins/camera, param mesh_max_error_m).
+constexpr double kCameraMeshMaxErrorM = 0.0005;
 
 Setup icub_eyes() {
   const world::WorldSpec spec = world::load_world_file(source_dir() / "worlds/icub_cameras.yaml");
@@ -59,7 +68,7 @@ Setup icub_eyes() {
   return s;
 }
 
-Setup official_front() {
+Setup official_front(double mesh_max_error_m) {
   const fs::path urdf = shared_dir() / "reference/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf";
   Setup s;
   world::PhysicsSpec physics;
@@ -77,48 +86,90 @@ Setup official_front() {
   const Pose X_WL = make_pose(Vec3(-1.0, -0.034, 0.55), R);
   s.left.X_WC = X_WL;
   s.right.X_WC = X_WL * make_pose(Vec3(0.068, 0, 0));
+  s.mesh_max_error_m = mesh_max_error_m;
   return s;
 }
+
+Setup official_front_lod() { return official_front(kCameraMeshMaxErrorM); }
+Setup official_front_full() { return official_front(0.0); }
 
 struct Result {
   double pairs_per_s = 0;
   double triangles = 0;
+  double submit_ms = 0;  // per pair, in Renderer::render (vertex work on llvmpipe)
+  double read_ms = 0;    // per pair, in the read-backs (waits for the rasterizer)
+  double load_s = 0;     // scene build, with mesh simplification
   bool ok = false;
   char renderer[96] = {0};
   char platform[16] = {0};
 };
 
-// In this process: `frames` stereo pairs per repeat, median pairs/s.
-Result measure(Setup (*make)(), bool tune, int frames, int repeats) {
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// In this process: repeats of about `seconds` of stereo pairs each, median pairs/s.
+Result measure(Setup (*make)(), bool tune, double seconds, int repeats) {
   render::EglOptions o;
   o.tune_malloc = tune;
   render::EglContext ctx(o);
   render::Renderer renderer;
   Setup s = make();
-  world::WorldScene scene;
-  render::RenderTarget target(s.left.intrinsics.width, s.left.intrinsics.height);
+  world::WorldSceneOptions scene_options;
+  scene_options.mesh_max_error_m = s.mesh_max_error_m;
+  world::WorldScene scene(scene_options);
+  const auto t_load = Clock::now();
+  scene.update(*s.world);
+  const double load_s = seconds_since(t_load);
+  render::RenderTarget left(s.left.intrinsics.width, s.left.intrinsics.height);
+  render::RenderTarget right(s.right.intrinsics.width, s.right.intrinsics.height);
   render::ColorImage color;
   render::DepthImage depth;
+  double submit_s = 0, read_s = 0;
   auto pair = [&] {
     scene.update(*s.world);
-    for (const render::CameraView* v : {&s.left, &s.right}) {
-      renderer.render(scene.scene(), *v, target);
-      target.read_color(color);
-      target.read_depth(depth);
+    const auto t0 = Clock::now();
+    renderer.render(scene.scene(), s.left, left);
+    renderer.render(scene.scene(), s.right, right);
+    const auto t1 = Clock::now();
+    for (const render::RenderTarget* t : {&left, &right}) {
+      t->read_color(color);
+      t->read_depth(depth);
     }
+    submit_s += std::chrono::duration<double>(t1 - t0).count();
+    read_s += seconds_since(t1);
   };
   for (int k = 0; k < 5; ++k) pair();  // uploads, driver warm-up
-  const Timing t = time_repeated(repeats, [&] {
-    for (int k = 0; k < frames; ++k) pair();
-  });
-  Result r{frames / t.median_s, static_cast<double>(renderer.stats().triangles), true};
+  std::vector<double> rates;
+  long pairs = 0;
+  submit_s = read_s = 0;
+  for (int rep = 0; rep < std::max(1, repeats); ++rep) {
+    const auto t0 = Clock::now();
+    int k = 0;
+    while (k < 5 || seconds_since(t0) < seconds) {
+      pair();
+      ++k;
+    }
+    rates.push_back(k / seconds_since(t0));
+    pairs += k;
+  }
+  std::sort(rates.begin(), rates.end());
+  Result r;
+  r.pairs_per_s = rates[rates.size() / 2];
+  r.triangles = static_cast<double>(renderer.stats().triangles);
+  r.submit_ms = 1e3 * submit_s / pairs;
+  r.read_ms = 1e3 * read_s / pairs;
+  r.load_s = load_s;
+  r.ok = true;
   std::snprintf(r.renderer, sizeof r.renderer, "%s", ctx.gl_renderer().c_str());
   std::snprintf(r.platform, sizeof r.platform, "%s", ctx.platform().c_str());
   return r;
 }
 
 // measure() in a forked child; the figures come back through a pipe.
-Result measure_in_child(Setup (*make)(), bool tune, int frames, int repeats) {
+Result measure_in_child(Setup (*make)(), bool tune, double seconds, int repeats) {
   int fd[2];
   if (::pipe(fd) != 0) return {};
   const pid_t pid = ::fork();
@@ -126,7 +177,7 @@ Result measure_in_child(Setup (*make)(), bool tune, int frames, int repeats) {
     ::close(fd[0]);
     Result r;
     try {
-      r = measure(make, tune, frames, repeats);
+      r = measure(make, tune, seconds, repeats);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "periskin bench render: %s\n", e.what());
     }
@@ -144,7 +195,7 @@ Result measure_in_child(Setup (*make)(), bool tune, int frames, int repeats) {
 }
 
 nlohmann::json render_bench(const BenchOptions& opt) {
-  const int frames = std::max(5, static_cast<int>(60 * opt.scale));
+  const double seconds = 1.5 * opt.scale;
   const int repeats = 3;
   nlohmann::json j;
   // No GL in this process: a forked child must not inherit a driver's threads.
@@ -156,7 +207,8 @@ nlohmann::json render_bench(const BenchOptions& opt) {
   const bool have_official =
       fs::exists(shared_dir() / "reference/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf");
   for (const Case& c : {Case{"icub_eyes", icub_eyes, true},
-                        Case{"official_front", official_front, have_official}}) {
+                        Case{"official_front", official_front_lod, have_official},
+                        Case{"official_front_full", official_front_full, have_official}}) {
     if (!c.available) {
       j[c.name] = {{"skipped", "no " + (shared_dir() / "reference/iCub").string()}};
       continue;
@@ -165,8 +217,8 @@ nlohmann::json render_bench(const BenchOptions& opt) {
     // machine hits both alike; the figure of each is the median over its children.
     std::vector<Result> plains, tuneds;
     for (int k = 0; k < 3; ++k) {
-      plains.push_back(measure_in_child(c.make, false, frames, repeats));
-      tuneds.push_back(measure_in_child(c.make, true, frames, repeats));
+      plains.push_back(measure_in_child(c.make, false, seconds, repeats));
+      tuneds.push_back(measure_in_child(c.make, true, seconds, repeats));
     }
     auto median = [](std::vector<Result> v) {
       std::sort(v.begin(), v.end(),
@@ -180,13 +232,22 @@ nlohmann::json render_bench(const BenchOptions& opt) {
                  {"goal_pairs_per_s", 30.0},
                  {"meets_goal", tuned.pairs_per_s >= 30.0},
                  {"triangles_per_image", tuned.triangles},
+                 {"submit_ms_per_pair", tuned.submit_ms},
+                 {"read_ms_per_pair", tuned.read_ms},
+                 {"scene_build_s", tuned.load_s},
                  {"image", "320x240 colour + depth"},
-                 {"pairs", frames},
+                 {"seconds_per_repeat", seconds},
                  {"repeats", repeats},
                  {"children_per_setting", 3},
                  {"ok", plain.ok && tuned.ok}};
+    if (c.make == official_front_lod) j[c.name]["mesh_max_error_m"] = kCameraMeshMaxErrorM;
     j["gl_renderer"] = tuned.renderer;
     j["egl_platform"] = tuned.platform;
+  }
+  if (j.contains("official_front_full") && j["official_front_full"].contains("stereo_pairs_per_s")) {
+    const double full = j["official_front_full"]["stereo_pairs_per_s"];
+    const double lod = j["official_front"]["stereo_pairs_per_s"];
+    j["official_front"]["ratio_to_full_resolution"] = full > 0 ? lod / full : 0.0;
   }
   return j;
 }
