@@ -12,53 +12,77 @@
 namespace periskin::render {
 namespace {
 
-const char* kVertexShader = R"(#version 330 core
+// One program per mesh kind (smooth or faceted, vertex colours or not), from one source:
+// a variant interpolates only what it uses (llvmpipe's triangle setup costs per varying).
+const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
+#ifdef SMOOTH
 layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_rgba;
-uniform mat4 u_X_CG;
 uniform mat3 u_R_CG;
-uniform mat4 u_P;
-uniform vec4 u_rgba;
-out vec3 v_p_C;
 out vec3 v_n_C;
+#endif
+#ifdef COLOURED
+layout(location = 2) in vec4 a_rgba;
 out vec4 v_rgba;
+#endif
+uniform mat4 u_X_CG;
+uniform mat4 u_P;
+out vec3 v_p_C;
 void main() {
   vec4 p_C = u_X_CG * vec4(a_position, 1.0);
   v_p_C = p_C.xyz;
+#ifdef SMOOTH
   v_n_C = u_R_CG * a_normal;
-  v_rgba = a_rgba * u_rgba;
+#endif
+#ifdef COLOURED
+  v_rgba = a_rgba;
+#endif
   gl_Position = u_P * p_C;
 }
 )";
 
-const char* kFragmentShader = R"(#version 330 core
+const char* kFragmentShader = R"(
 in vec3 v_p_C;
+#ifdef SMOOTH
 in vec3 v_n_C;
+#endif
+#ifdef COLOURED
 in vec4 v_rgba;
+#endif
+uniform vec4 u_rgba;
 uniform vec3 u_light_C;
 uniform float u_ambient;
 uniform float u_diffuse;
 uniform int u_lighting;
-uniform int u_faceted;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth_m;
 void main() {
-  vec3 c = v_rgba.rgb;
+#ifdef COLOURED
+  vec4 rgba = v_rgba * u_rgba;
+#else
+  vec4 rgba = u_rgba;
+#endif
+  vec3 c = rgba.rgb;
   if (u_lighting != 0) {
-    // Faceted meshes: the triangle's own normal, from the screen-space derivatives.
-    vec3 n = u_faceted != 0 ? normalize(cross(dFdx(v_p_C), dFdy(v_p_C))) : normalize(v_n_C);
+#ifdef SMOOTH
+    vec3 n = normalize(v_n_C);
+#else
+    // Faceted: the triangle's own normal, from the screen-space derivatives.
+    vec3 n = normalize(cross(dFdx(v_p_C), dFdy(v_p_C)));
+#endif
     if (dot(n, v_p_C) > 0.0) n = -n;  // two-sided: the side facing the camera
     c *= u_ambient + u_diffuse * max(dot(n, u_light_C), 0.0);
   }
-  o_color = vec4(min(c, vec3(1.0)), v_rgba.a);
+  o_color = vec4(min(c, vec3(1.0)), rgba.a);
   o_depth_m = v_p_C.z;
 }
 )";
 
-GLuint compile(GLenum type, const char* source) {
+GLuint compile(GLenum type, const std::string& defines, const char* source) {
   const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
+  const std::string version = "#version 330 core\n";
+  const char* parts[] = {version.c_str(), defines.c_str(), source};
+  glShaderSource(s, 3, parts, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -95,17 +119,64 @@ bool sphere_in_view(const Vec3& p_C, double r, const CameraIntrinsics& K) {
            outside(-K.fy, K.height - K.cy, p_C.y(), p_C.z()));
 }
 
+struct Program {
+  GLuint id = 0;
+  GLint u_X_CG = -1, u_R_CG = -1, u_P = -1, u_rgba = -1, u_light_C = -1, u_ambient = -1,
+        u_diffuse = -1, u_lighting = -1;
+};
+
+// Compiles and links one variant; throws core::Error with the driver's log.
+Program make_program(bool smooth, bool coloured) {
+  const std::string defines =
+      std::string(smooth ? "#define SMOOTH\n" : "") + (coloured ? "#define COLOURED\n" : "");
+  const GLuint vs = compile(GL_VERTEX_SHADER, defines, kVertexShader);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, defines, kFragmentShader);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetProgramInfoLog(p, sizeof(log) - 1, nullptr, log);
+    glDeleteProgram(p);
+    throw core::Error(std::string("renderer: shaders do not link: ") + log);
+  }
+  Program g;
+  g.id = p;
+  g.u_X_CG = glGetUniformLocation(p, "u_X_CG");
+  g.u_R_CG = glGetUniformLocation(p, "u_R_CG");
+  g.u_P = glGetUniformLocation(p, "u_P");
+  g.u_rgba = glGetUniformLocation(p, "u_rgba");
+  g.u_light_C = glGetUniformLocation(p, "u_light_C");
+  g.u_ambient = glGetUniformLocation(p, "u_ambient");
+  g.u_diffuse = glGetUniformLocation(p, "u_diffuse");
+  g.u_lighting = glGetUniformLocation(p, "u_lighting");
+  return g;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
-  GLuint program = 0;
-  GLint u_X_CG = -1, u_R_CG = -1, u_P = -1, u_rgba = -1, u_light_C = -1, u_ambient = -1,
-        u_diffuse = -1, u_lighting = -1, u_faceted = -1;
+  Program programs[2][2];  // [smooth][coloured]
   std::map<const MeshData*, GpuMesh> meshes;
 
   ~Impl() {
     for (auto& [key, m] : meshes) release(m);
-    if (program) glDeleteProgram(program);
+    for (auto& row : programs) {
+      for (Program& p : row) {
+        if (p.id) glDeleteProgram(p.id);
+      }
+    }
   }
 
   static void release(GpuMesh& m) {
@@ -205,32 +276,11 @@ struct Renderer::Impl {
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   const auto* version = glGetString(GL_VERSION);
   if (!version) throw core::Error("renderer: no current OpenGL context (create an EglContext first)");
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  GLuint p = glCreateProgram();
-  glAttachShader(p, vs);
-  glAttachShader(p, fs);
-  glLinkProgram(p);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetProgramInfoLog(p, sizeof(log) - 1, nullptr, log);
-    glDeleteProgram(p);
-    throw core::Error(std::string("renderer: shaders do not link: ") + log);
+  for (int smooth = 0; smooth < 2; ++smooth) {
+    for (int coloured = 0; coloured < 2; ++coloured) {
+      impl_->programs[smooth][coloured] = make_program(smooth, coloured);
+    }
   }
-  impl_->program = p;
-  impl_->u_X_CG = glGetUniformLocation(p, "u_X_CG");
-  impl_->u_R_CG = glGetUniformLocation(p, "u_R_CG");
-  impl_->u_P = glGetUniformLocation(p, "u_P");
-  impl_->u_rgba = glGetUniformLocation(p, "u_rgba");
-  impl_->u_light_C = glGetUniformLocation(p, "u_light_C");
-  impl_->u_ambient = glGetUniformLocation(p, "u_ambient");
-  impl_->u_diffuse = glGetUniformLocation(p, "u_diffuse");
-  impl_->u_lighting = glGetUniformLocation(p, "u_lighting");
-  impl_->u_faceted = glGetUniformLocation(p, "u_faceted");
 }
 
 Renderer::~Renderer() = default;
@@ -275,17 +325,21 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  glUseProgram(im.program);
   Eigen::Matrix4f P = view.intrinsics.gl_projection();
   if (flip_y) P.row(1) *= -1.0f;
-  glUniformMatrix4fv(im.u_P, 1, GL_FALSE, P.data());
   const Pose X_CW = view.X_WC.inverse();
-  const Vec3 l_C = (X_CW.linear() * scene.light.direction_W).normalized();
-  glUniform3f(im.u_light_C, static_cast<float>(l_C.x()), static_cast<float>(l_C.y()),
-              static_cast<float>(l_C.z()));
-  glUniform1f(im.u_ambient, scene.light.ambient);
-  glUniform1f(im.u_diffuse, scene.light.diffuse);
-  glUniform1i(im.u_lighting, scene.lighting ? 1 : 0);
+  const Eigen::Vector3f l_C = (X_CW.linear() * scene.light.direction_W).normalized().cast<float>();
+  for (auto& row : im.programs) {
+    for (const Program& p : row) {
+      glUseProgram(p.id);
+      glUniformMatrix4fv(p.u_P, 1, GL_FALSE, P.data());
+      glUniform3f(p.u_light_C, l_C.x(), l_C.y(), l_C.z());
+      glUniform1f(p.u_ambient, scene.light.ambient);
+      glUniform1f(p.u_diffuse, scene.light.diffuse);
+      glUniform1i(p.u_lighting, scene.lighting ? 1 : 0);
+    }
+  }
+  const Program* current = nullptr;
   stats_.items = 0;
   stats_.culled = 0;
   stats_.triangles = 0;
@@ -298,14 +352,19 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
       ++stats_.culled;
       continue;
     }
+    const Program& p = im.programs[g.faceted ? 0 : 1][g.coloured ? 1 : 0];
+    if (current != &p) {
+      glUseProgram(p.id);
+      current = &p;
+    }
     const Eigen::Matrix4f M = X_CG.matrix().cast<float>();
-    const Eigen::Matrix3f R = X_CG.linear().cast<float>();
-    glUniformMatrix4fv(im.u_X_CG, 1, GL_FALSE, M.data());
-    glUniformMatrix3fv(im.u_R_CG, 1, GL_FALSE, R.data());
-    glUniform4f(im.u_rgba, item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
+    glUniformMatrix4fv(p.u_X_CG, 1, GL_FALSE, M.data());
+    if (!g.faceted) {
+      const Eigen::Matrix3f R = X_CG.linear().cast<float>();
+      glUniformMatrix3fv(p.u_R_CG, 1, GL_FALSE, R.data());
+    }
+    glUniform4f(p.u_rgba, item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
     glBindVertexArray(g.vao);
-    if (!g.coloured) glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
-    glUniform1i(im.u_faceted, g.faceted ? 1 : 0);
     glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
     ++stats_.items;
     stats_.triangles += g.count / 3;
