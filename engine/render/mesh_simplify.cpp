@@ -8,6 +8,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include "engine/core/error.h"
+
 namespace periskin::render {
 namespace {
 
@@ -55,8 +57,8 @@ struct Candidate {
 
 class Simplifier {
  public:
-  Simplifier(const MeshData& in, double max_error_m)
-      : in_(in), limit_(max_error_m * max_error_m), smooth_(in.normals.size() == in.positions.size()),
+  explicit Simplifier(const MeshData& in)
+      : in_(in), smooth_(in.normals.size() == in.positions.size()),
         coloured_(in.rgba.size() == in.positions.size()) {
     weld(in);
     build_quadrics();
@@ -68,18 +70,23 @@ class Simplifier {
     }
   }
 
-  MeshData run() {
-    while (!heap_.empty()) {
-      const Candidate c = heap_.top();
-      heap_.pop();
-      if (c.cost > limit_) break;
-      if (!alive_v_[c.from] || !alive_v_[c.to] || stamp_[c.from] != c.from_stamp ||
-          stamp_[c.to] != c.to_stamp) {
-        continue;
+  // One snapshot per limit (ascending): collapses continue from one level to the next.
+  std::vector<MeshData> run(const std::vector<double>& max_errors_m) {
+    std::vector<MeshData> levels;
+    for (double e : max_errors_m) {
+      const double limit = e * e;
+      while (!heap_.empty() && heap_.top().cost <= limit) {
+        const Candidate c = heap_.top();
+        heap_.pop();
+        if (!alive_v_[c.from] || !alive_v_[c.to] || stamp_[c.from] != c.from_stamp ||
+            stamp_[c.to] != c.to_stamp) {
+          continue;
+        }
+        collapse(c.from, c.to);
       }
-      collapse(c.from, c.to);
+      levels.push_back(output());
     }
-    return output();
+    return levels;
   }
 
  private:
@@ -263,7 +270,6 @@ class Simplifier {
 
  private:
   const MeshData& in_;
-  double limit_;
   bool smooth_, coloured_;
   std::vector<Eigen::Vector3d> p_;            // welded vertices
   std::vector<std::uint32_t> src_;            // an input vertex of each (attributes)
@@ -280,7 +286,18 @@ class Simplifier {
 
 MeshData simplify_mesh(const MeshData& mesh, double max_error_m) {
   if (!(max_error_m > 0) || mesh.indices.empty()) return mesh;
-  return Simplifier(mesh, max_error_m).run();
+  return Simplifier(mesh).run({max_error_m}).front();
+}
+
+std::vector<MeshData> simplify_mesh_levels(const MeshData& mesh,
+                                           const std::vector<double>& max_errors_m) {
+  for (std::size_t i = 0; i < max_errors_m.size(); ++i) {
+    if (!(max_errors_m[i] > 0) || (i > 0 && !(max_errors_m[i] > max_errors_m[i - 1]))) {
+      throw core::Error("simplify_mesh_levels: expected ascending errors > 0");
+    }
+  }
+  if (mesh.indices.empty()) return std::vector<MeshData>(max_errors_m.size(), mesh);
+  return Simplifier(mesh).run(max_errors_m);
 }
 
 }  // namespace periskin::render

@@ -17,6 +17,8 @@
 // output depends only on the input and max_error_m.
 #pragma once
 
+#include <vector>
+
 #include "engine/render/mesh_data.h"
 
 namespace periskin::render {
@@ -24,5 +26,11 @@ namespace periskin::render {
 /// The mesh simplified to within `max_error_m` (m, RMS) of its triangles' planes, as above;
 /// `max_error_m` <= 0 returns the mesh unchanged.
 MeshData simplify_mesh(const MeshData& mesh, double max_error_m);
+
+/// Levels of detail in one pass: the mesh simplified to within each of `max_errors_m`
+/// (ascending, > 0; otherwise core::Error), each level continuing the previous one's
+/// collapses; level i equals simplify_mesh(mesh, max_errors_m[i]).
+std::vector<MeshData> simplify_mesh_levels(const MeshData& mesh,
+                                           const std::vector<double>& max_errors_m);
 
 }  // namespace periskin::render

@@ -105,6 +105,7 @@ struct GpuMesh {
   float radius = 0;
 };
 
+
 // Whether a sphere (centre p_C in the optical frame, radius r) can reach the image: against
 // the four side planes of the pinhole's view pyramid and the clip planes (conservative).
 bool sphere_in_view(const Vec3& p_C, double r, const CameraIntrinsics& K) {
@@ -342,16 +343,31 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
   const Program* current = nullptr;
   stats_.items = 0;
   stats_.culled = 0;
+  stats_.coarser = 0;
   stats_.triangles = 0;
+  const double f_px = std::max(view.intrinsics.fx, view.intrinsics.fy);
   for (const SceneItem& item : scene.items) {
     if (!item.visible || !item.mesh || item.mesh->indices.empty()) continue;
-    GpuMesh& g = im.gpu(item.mesh, stats_.meshes_uploaded);
+    GpuMesh* full = &im.gpu(item.mesh, stats_.meshes_uploaded);
     // Pose composed in double, then rounded: float precision relative to the camera.
     const Pose X_CG = X_CW * item.X_WG;
-    if (!sphere_in_view(X_CG * g.center_G.cast<double>(), g.radius, view.intrinsics)) {
+    const Vec3 c_C = X_CG * full->center_G.cast<double>();
+    if (!sphere_in_view(c_C, full->radius, view.intrinsics)) {
       ++stats_.culled;
       continue;
     }
+    // Level of detail: the coarsest within lod_max_error_px at the nearest possible depth.
+    const double z_near = c_C.z() - full->radius;
+    const std::shared_ptr<const MeshData>* mesh = &item.mesh;
+    for (auto it = item.levels.rbegin(); it != item.levels.rend() && z_near > 0; ++it) {
+      if (it->mesh && !it->mesh->indices.empty() &&
+          it->max_error_m * f_px <= scene.lod_max_error_px * z_near) {
+        mesh = &it->mesh;
+        ++stats_.coarser;
+        break;
+      }
+    }
+    const GpuMesh& g = mesh == &item.mesh ? *full : im.gpu(*mesh, stats_.meshes_uploaded);
     const Program& p = im.programs[g.faceted ? 0 : 1][g.coloured ? 1 : 0];
     if (current != &p) {
       glUseProgram(p.id);

@@ -7,7 +7,9 @@
 // world (+z forward, +x right, +y down). Shading: per-pixel Lambert with the scene's
 // directional light, two-sided; no blending, no anti-aliasing (images are deterministic
 // for a given driver). Items whose bounding sphere is outside the view pyramid or the
-// clip range are skipped. Meshes are uploaded on first use and kept while their MeshData lives
+// clip range are skipped; items with levels of detail are drawn at the coarsest one whose
+// error is at most Scene::lod_max_error_px at the item's nearest possible depth (bounding
+// sphere). Meshes are uploaded on first use and kept while their MeshData lives
 // (cached by the shared_ptr's object; dropped once the last shared_ptr is gone).
 #pragma once
 
@@ -29,6 +31,7 @@ struct CameraView {
 struct RenderStats {
   std::int64_t items = 0;      ///< items drawn in the last call
   std::int64_t culled = 0;     ///< items outside the view (bounding sphere) in the last call
+  std::int64_t coarser = 0;    ///< items drawn at a coarser level of detail in the last call
   std::int64_t triangles = 0;  ///< triangles submitted in the last call
   std::int64_t meshes_uploaded = 0;  ///< over the renderer's life
 };

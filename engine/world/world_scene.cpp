@@ -33,6 +33,22 @@ std::shared_ptr<const render::MeshData> WorldScene::primitive(
   return mesh;
 }
 
+const std::vector<render::MeshLevel>& WorldScene::levels_of(
+    const std::string& key, const std::shared_ptr<const render::MeshData>& mesh) {
+  auto it = levels_.find(key);
+  if (it != levels_.end()) return it->second;
+  std::vector<render::MeshLevel> levels;
+  if (!options_.mesh_lod_errors_m.empty()) {
+    std::vector<render::MeshData> meshes =
+        render::simplify_mesh_levels(*mesh, options_.mesh_lod_errors_m);
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      levels.push_back({options_.mesh_lod_errors_m[i],
+                        std::make_shared<const render::MeshData>(std::move(meshes[i]))});
+    }
+  }
+  return levels_.emplace(key, std::move(levels)).first->second;
+}
+
 void WorldScene::rebuild(const PhysicsWorld& world) {
   scene_.items.clear();
   placed_.clear();
@@ -110,10 +126,9 @@ void WorldScene::rebuild(const PhysicsWorld& world) {
                 std::vector<Eigen::Vector3f> vertices;
                 vertices.reserve(tm.vertices.size());
                 for (const Vec3& p : tm.vertices) vertices.push_back(p.cast<float>());
-                render::MeshData full = render::MeshData::faceted(vertices, tm.triangles, tm.vertex_rgba);
-                if (options_.mesh_max_error_m <= 0) return full;
-                return render::simplify_mesh(full, options_.mesh_max_error_m);
+                return render::MeshData::faceted(vertices, tm.triangles, tm.vertex_rgba);
               });
+              item.levels = levels_of(key.str(), item.mesh);
               if (!tm.vertex_rgba.empty()) {
                 rgba = Eigen::Vector4d::Ones();
               } else if (v.rgba) {

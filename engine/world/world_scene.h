@@ -6,8 +6,8 @@
 // Colours of robot visuals: a mesh's per-vertex colours when it has them, else the URDF
 // material colour, else the mesh file's diffuse colour, else grey (0.7).
 //
-// Robot visual meshes may be simplified at build (WorldSceneOptions::mesh_max_error_m), for
-// cameras that need speed more than sub-pixel detail.
+// Robot visual meshes may get coarser levels of detail at build
+// (WorldSceneOptions::mesh_lod_errors_m), drawn where their error is under a pixel budget.
 //
 // update() before each render: new and removed objects are picked up, every pose is
 // refreshed. Meshes are built once and shared (their GPU copies are reused across updates).
@@ -29,10 +29,14 @@ struct WorldSceneOptions {
   bool robots = true;
   /// Bodies (objects or "<robot>/<link>") not drawn.
   std::vector<std::string> hidden;
-  /// Level of detail of robot visual meshes: each is simplified once, at build, to within
-  /// this distance of the original (m; render::simplify_mesh, vertex clustering with a
-  /// strict bound); 0 = full resolution. Primitives are never simplified.
-  double mesh_max_error_m = 0.0;
+  /// Levels of detail of robot visual meshes (m, ascending): each mesh is simplified once,
+  /// at build, to within each of these errors (render::simplify_mesh_levels); the renderer
+  /// picks one per view (render::Scene::lod_max_error_px). Empty: full resolution only.
+  /// Primitives are never simplified.
+  std::vector<double> mesh_lod_errors_m;
+
+  /// The cameras' ladder: 0.25, 0.5, 1, 2, 4 mm.
+  static std::vector<double> camera_lod_errors_m() { return {0.00025, 0.0005, 0.001, 0.002, 0.004}; }
 };
 
 class WorldScene {
@@ -59,6 +63,8 @@ class WorldScene {
   void rebuild(const PhysicsWorld& world);
   std::shared_ptr<const render::MeshData> primitive(const std::string& key,
                                                     const std::function<render::MeshData()>& make);
+  const std::vector<render::MeshLevel>& levels_of(const std::string& key,
+                                                  const std::shared_ptr<const render::MeshData>& mesh);
 
   WorldSceneOptions options_;
   render::Scene scene_;
@@ -66,6 +72,7 @@ class WorldScene {
   std::vector<BodyId> object_ids_;  // objects in the scene, ascending
   std::vector<std::string> robot_names_;
   std::map<std::string, std::shared_ptr<const render::MeshData>> meshes_;
+  std::map<std::string, std::vector<render::MeshLevel>> levels_;  // of meshes_ entries
   bool built_ = false;
 };
 

@@ -20,9 +20,10 @@
 //   topic_prefix  string       topics are <prefix>/<camera>/{image,depth} (default "camera")
 //   hidden        string list  bodies not drawn (objects or "<robot>/<link>")
 //   lighting      bool         shade with a directional light (default true); false: flat colours
-//   mesh_max_error_m double m  level of detail of robot visual meshes: simplified once, at
-//                              configure, to within this distance (default 0.0005 = 0.5 mm,
-//                              under half a pixel at 0.25 m with fx = 257); 0 = full resolution
+//   lod_max_error_px double px levels of detail of robot visual meshes (simplified once, at
+//                              configure, to 0.25, 0.5, 1, 2 and 4 mm): each is drawn at the
+//                              coarsest level whose error is at most this many pixels at its
+//                              nearest depth (default 0.5); 0 = always full resolution
 // Output: msgs::Image on <prefix>/<camera>/image ("rgb8") and <prefix>/<camera>/depth
 // ("32FC1", z in m, 0 = background); see engine/bus/msgs/image.h.
 #include <chrono>
@@ -66,9 +67,9 @@ class CameraPlugin : public plugin::Plugin {
     s.add("topic_prefix", ParamType::kString, "topics <prefix>/<camera>/{image,depth}").def("camera");
     s.add("hidden", ParamType::kStringList, "bodies not drawn").def_node(YAML::Load("[]"));
     s.add("lighting", ParamType::kBool, "directional light; false: flat colours").def(true);
-    s.add("mesh_max_error_m", ParamType::kDouble,
-          "robot visual meshes simplified to within this distance (vertex clustering); 0: full resolution")
-        .unit("m").range(0.0, 0.1).def(0.0005);
+    s.add("lod_max_error_px", ParamType::kDouble,
+          "largest image error of a robot mesh's level of detail; 0: full resolution")
+        .unit("px").range(0.0, 100.0).def(0.5);
     return s;
   }
 
@@ -153,7 +154,8 @@ class CameraPlugin : public plugin::Plugin {
     schedule_ = std::make_unique<runner::RateSchedule>(rate, w.time_step());
     world::WorldSceneOptions so;
     so.hidden = p.get_strings("hidden");
-    so.mesh_max_error_m = p.get_double("mesh_max_error_m");
+    lod_max_error_px_ = p.get_double("lod_max_error_px");
+    if (lod_max_error_px_ > 0) so.mesh_lod_errors_m = world::WorldSceneOptions::camera_lod_errors_m();
     scene_ = std::make_unique<world::WorldScene>(so);
     // GL: a headless context of our own (fails here, at configure, with one clear message).
     // The runner locates only bad input; a machine without EGL is not bad input (exit 1), so
@@ -181,6 +183,7 @@ class CameraPlugin : public plugin::Plugin {
     context_->make_current();
     scene_->update(w);
     scene_->scene().lighting = lighting_;
+    scene_->scene().lod_max_error_px = lod_max_error_px_;
     const robot::SimRobot& robot = w.robot(robot_);
     const Pose X_WR = robot.root_pose();
     // All cameras first, then the read-backs: llvmpipe rasterizes one image on its threads
@@ -265,6 +268,7 @@ class CameraPlugin : public plugin::Plugin {
   std::vector<Camera> cameras_;
   bool with_color_ = true, with_depth_ = true, lighting_ = true;
   double own_rate_hz_ = 0;
+  double lod_max_error_px_ = 0.5;
   std::unique_ptr<runner::RateSchedule> schedule_;
   std::unique_ptr<world::WorldScene> scene_;
   std::unique_ptr<render::EglContext> context_;

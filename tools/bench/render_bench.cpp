@@ -1,11 +1,12 @@
 // periskin bench render: stereo 320x240 colour + depth frame pairs per second on whatever
 // EGL gives (llvmpipe on a machine without a GPU), for
-//   icub_eyes            robots/icub in worlds/icub_cameras.yaml, through its own eye cameras;
+//   icub_eyes            robots/icub in worlds/icub_cameras.yaml, through its own eye cameras
+//                        (the camera plugin's default levels of detail);
 //   official_front       the official iCub model (../shared/reference, when present) with its
-//                        visual meshes simplified as the camera plugin does by default
-//                        (mesh_max_error_m = 0.5 mm), seen by a stereo pair 1 m in front of it;
-//   official_front_full  the same at full resolution (mesh_max_error_m = 0): the baseline of
-//                        the simplification, ratio = official_front / official_front_full;
+//                        visual meshes at the camera plugin's default levels of detail
+//                        (lod_max_error_px = 0.5), seen by a stereo pair 1 m in front of it;
+//   official_front_full  the same at full resolution (lod_max_error_px = 0): the baseline of
+//                        the levels of detail, ratio = official_front / official_front_full;
 // each with glibc's default malloc settings and with tune_malloc_for_llvmpipe() (the
 // same run: every configuration is measured in its own forked child, so one setting cannot
 // leak into the other), and the ratio. A pair = render left, render right, read colour and
@@ -45,14 +46,15 @@ fs::path shared_dir() {
   return source_dir().parent_path() / "shared";
 }
 
+/// The camera plugin's default (plugins/camera, param lod_max_error_px).
+constexpr double kCameraLodMaxErrorPx = 0.5;
+
 struct Setup {
   std::unique_ptr<world::PhysicsWorld> world;
   render::CameraView left, right;
-  double mesh_max_error_m = 0;
+  double lod_max_error_px = 0;
 };
 
-/// The camera plugin's default level of detail (plugins/camera, param mesh_max_error_m).
-constexpr double kCameraMeshMaxErrorM = 0.0005;
 
 Setup icub_eyes() {
   const world::WorldSpec spec = world::load_world_file(source_dir() / "worlds/icub_cameras.yaml");
@@ -65,10 +67,11 @@ Setup icub_eyes() {
   s.right.intrinsics = cams.at("right").intrinsics;
   s.left.X_WC = s.world->frame_pose("icub", "l_eye");
   s.right.X_WC = s.world->frame_pose("icub", "r_eye");
+  s.lod_max_error_px = kCameraLodMaxErrorPx;
   return s;
 }
 
-Setup official_front(double mesh_max_error_m) {
+Setup official_front(double lod_max_error_px) {
   const fs::path urdf = shared_dir() / "reference/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf";
   Setup s;
   world::PhysicsSpec physics;
@@ -86,11 +89,11 @@ Setup official_front(double mesh_max_error_m) {
   const Pose X_WL = make_pose(Vec3(-1.0, -0.034, 0.55), R);
   s.left.X_WC = X_WL;
   s.right.X_WC = X_WL * make_pose(Vec3(0.068, 0, 0));
-  s.mesh_max_error_m = mesh_max_error_m;
+  s.lod_max_error_px = lod_max_error_px;
   return s;
 }
 
-Setup official_front_lod() { return official_front(kCameraMeshMaxErrorM); }
+Setup official_front_lod() { return official_front(kCameraLodMaxErrorPx); }
 Setup official_front_full() { return official_front(0.0); }
 
 struct Result {
@@ -118,8 +121,11 @@ Result measure(Setup (*make)(), bool tune, double seconds, int repeats) {
   render::Renderer renderer;
   Setup s = make();
   world::WorldSceneOptions scene_options;
-  scene_options.mesh_max_error_m = s.mesh_max_error_m;
+  if (s.lod_max_error_px > 0) {
+    scene_options.mesh_lod_errors_m = world::WorldSceneOptions::camera_lod_errors_m();
+  }
   world::WorldScene scene(scene_options);
+  scene.scene().lod_max_error_px = s.lod_max_error_px;
   const auto t_load = Clock::now();
   scene.update(*s.world);
   const double load_s = seconds_since(t_load);
@@ -240,7 +246,7 @@ nlohmann::json render_bench(const BenchOptions& opt) {
                  {"repeats", repeats},
                  {"children_per_setting", 3},
                  {"ok", plain.ok && tuned.ok}};
-    if (c.make == official_front_lod) j[c.name]["mesh_max_error_m"] = kCameraMeshMaxErrorM;
+    if (c.make == official_front_lod) j[c.name]["lod_max_error_px"] = kCameraLodMaxErrorPx;
     j["gl_renderer"] = tuned.renderer;
     j["egl_platform"] = tuned.platform;
   }

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <limits>
 
+#include "engine/core/error.h"
 #include "engine/render/mesh_simplify.h"
 #include "engine/render/primitive_meshes.h"
 #include "tests/support/point_triangle_distance.h"
@@ -127,6 +128,21 @@ TEST(MeshSimplify, DeterministicAndExactWithoutABound) {
   EXPECT_EQ(same.positions, in.positions);
   // Indices stay in range.
   for (std::uint32_t i : a.indices) EXPECT_LT(i, a.positions.size());
+}
+
+TEST(MeshSimplify, LevelsInOnePassEqualSeparateRuns) {
+  const MeshData in = make_sphere_mesh(0.05, 64, 32);
+  const std::vector<double> errors{0.0005, 0.001, 0.004};
+  const std::vector<MeshData> levels = simplify_mesh_levels(in, errors);
+  ASSERT_EQ(levels.size(), errors.size());
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    const MeshData alone = simplify_mesh(in, errors[i]);
+    EXPECT_EQ(levels[i].indices, alone.indices) << errors[i];
+    EXPECT_EQ(levels[i].positions, alone.positions) << errors[i];
+    if (i > 0) EXPECT_LT(levels[i].num_triangles(), levels[i - 1].num_triangles());
+  }
+  EXPECT_THROW(simplify_mesh_levels(in, {0.002, 0.001}), core::Error);
+  EXPECT_THROW(simplify_mesh_levels(in, {0.0}), core::Error);
 }
 
 }  // namespace

@@ -121,31 +121,37 @@ Comparison compare(const ColorImage& c0, const DepthImage& d0, const ColorImage&
   return r;
 }
 
-// The cameras' level of detail against full resolution, the whole robot from 1 m and the
-// left hand from 0.25 m (the near end of the paper's visual range), 320x240, fx = 257.34.
+// The cameras' levels of detail (0.5 px) against full resolution, the whole robot from 1 m
+// and the left hand from 0.25 m (the near end of the paper's visual range), 320x240,
+// fx = 257.34: robot masks, colours and depth.
 TEST(OfficialMeshes, SimplifiedMeshesKeepSilhouetteDepthAndColours) {
   PERISKIN_REQUIRE_SHARED();
   EglContext ctx;
   Renderer renderer;
   const std::unique_ptr<world::PhysicsWorld> world = official_world();
   const world::PhysicsWorld& w = *world;
-  const double kLod = 0.0005;  // the camera plugin's default mesh_max_error_m
   world::WorldScene full;
   world::WorldSceneOptions o;
-  o.mesh_max_error_m = kLod;
-  world::WorldScene lod(o);
+  o.mesh_lod_errors_m = world::WorldSceneOptions::camera_lod_errors_m();
+  world::WorldScene lod(o);  // the camera plugin's default: lod_max_error_px = 0.5
   full.update(w);
   lod.update(w);
+  full.scene().lod_max_error_px = 0;
+  lod.scene().lod_max_error_px = 0.5;
   for (world::WorldScene* s : {&full, &lod}) s->scene().background_rgb = Eigen::Vector3f(0, 0, 0);
   // Camera looking along world +x from 1 m in front, and from 0.25 m in front of the hand.
   const Mat3 R = looking_along_x();
   const Vec3 p_hand = w.frame_pose("icub", "l_hand").translation();
-  const std::pair<const char*, Pose> views[] = {
-      {"whole robot at 1 m", make_pose(Vec3(-1.0, 0, 0.55), R)},
-      {"left hand at 0.25 m", make_pose(p_hand - Vec3(0.25, 0, 0), R)}};
+  struct View {
+    const char* what;
+    Pose X_WC;
+    double distance_m;
+  };
+  const View views[] = {{"whole robot at 1 m", make_pose(Vec3(-1.0, 0, 0.55), R), 1.0},
+                        {"left hand at 0.25 m", make_pose(p_hand - Vec3(0.25, 0, 0), R), 0.25}};
   RenderTarget target(320, 240);
   std::filesystem::create_directories(test::binary_dir() / "test_artifacts");
-  for (const auto& [what, X_WC] : views) {
+  for (const auto& [what, X_WC, distance_m] : views) {
     CameraView view;
     view.X_WC = X_WC;
     renderer.render(full.scene(), view, target);
@@ -164,8 +170,9 @@ TEST(OfficialMeshes, SimplifiedMeshesKeepSilhouetteDepthAndColours) {
     EXPECT_GT(cmp.robot_px, 2000) << what;
     EXPECT_LT(lod_triangles, full_triangles / 2) << what;
     EXPECT_GT(cmp.iou, 0.98) << what;
-    EXPECT_LT(cmp.mean_rgb_diff, 4.0) << what;
-    EXPECT_LT(cmp.depth_p95_m, 2 * kLod) << what;
+    EXPECT_LT(cmp.mean_rgb_diff, 8.0) << what;  // faceted shading of coarser triangles
+    // Depth: within what one pixel spans at that distance.
+    EXPECT_LT(cmp.depth_p95_m, distance_m / view.intrinsics.fx) << what;
     if (std::string(what).find("hand") != std::string::npos) {
       write_png(test::binary_dir() / "test_artifacts" / "official_icub_hand_full.png", c0);
       write_png(test::binary_dir() / "test_artifacts" / "official_icub_hand_lod.png", c1);

@@ -2,6 +2,8 @@
 // lighting, PNG files, camera descriptions and EGL failures. Runs on llvmpipe (no GPU).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -101,6 +103,31 @@ Ellipse sphere_image(const CameraIntrinsics& k, const Vec3& p_C, double r) {
   const double b = std::sqrt((xc * st + ct) * (xc * st + ct) / (ca * ca) - xc * xc - 1.0);
   return {k.cx + k.fx * xc * radial.x(), k.cy + k.fy * xc * radial.y(), k.fx * 0.5 * (x1 - x0),
           k.fx * b};
+}
+
+TEST_F(RenderTest, LevelOfDetailByPixelErrorAtTheNearestDepth) {
+  CameraView view;
+  view.X_WC = camera_looking_along_x();
+  RenderTarget target(view.intrinsics.width, view.intrinsics.height);
+  auto fine = std::make_shared<const MeshData>(make_sphere_mesh(0.05, 96, 48));
+  auto coarse = std::make_shared<const MeshData>(make_sphere_mesh(0.05, 12, 6));
+  Scene s;
+  SceneItem item;
+  item.mesh = fine;
+  item.levels = {{0.001, coarse}};  // said to be 1 mm
+  s.add(item);
+  s.lod_max_error_px = 0.5;
+  // 1 mm is 0.5 px at z = 0.001 * 257.34 / 0.5 = 0.515 m: nearest depth = centre - radius.
+  for (double z : {0.5, 0.6}) {
+    s.items[0].X_WG = make_pose(view.X_WC * Vec3(0, 0, z + 0.05));
+    renderer_->render(s, view, target);
+    EXPECT_EQ(renderer_->stats().coarser, z > 0.515 ? 1 : 0) << z;
+    EXPECT_EQ(renderer_->stats().triangles,
+              static_cast<std::int64_t>(z > 0.515 ? coarse->num_triangles() : fine->num_triangles()));
+  }
+  s.lod_max_error_px = 0;
+  renderer_->render(s, view, target);
+  EXPECT_EQ(renderer_->stats().coarser, 0);
 }
 
 TEST_F(RenderTest, ContextIsCore33Headless) {
