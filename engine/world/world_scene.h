@@ -13,6 +13,7 @@
 // refreshed. Meshes are built once and shared (their GPU copies are reused across updates).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -35,8 +36,13 @@ struct WorldSceneOptions {
   /// Primitives are never simplified.
   std::vector<double> mesh_lod_errors_m;
 
-  /// The cameras' ladder: 0.25, 0.5, 1, 2, 4 mm.
-  static std::vector<double> camera_lod_errors_m() { return {0.00025, 0.0005, 0.001, 0.002, 0.004}; }
+  /// The cameras' ladder: 0.25 to 8 mm in steps of sqrt(2) (a level's error is within a
+  /// factor sqrt(2) of any budget in that range).
+  static std::vector<double> camera_lod_errors_m() {
+    std::vector<double> e;
+    for (int k = 0; k <= 10; ++k) e.push_back(0.00025 * std::pow(2.0, 0.5 * k));
+    return e;
+  }
 };
 
 class WorldScene {

@@ -5,6 +5,7 @@
 //   official_front       the official iCub model (../shared/reference, when present) with its
 //                        visual meshes at the camera plugin's default levels of detail
 //                        (lod_max_error_px = 0.5), seen by a stereo pair 1 m in front of it;
+//   official_front_1px   the same with lod_max_error_px = 1;
 //   official_front_full  the same at full resolution (lod_max_error_px = 0): the baseline of
 //                        the levels of detail, ratio = official_front / official_front_full;
 // each with glibc's default malloc settings and with tune_malloc_for_llvmpipe() (the
@@ -94,6 +95,7 @@ Setup official_front(double lod_max_error_px) {
 }
 
 Setup official_front_lod() { return official_front(kCameraLodMaxErrorPx); }
+Setup official_front_lod_1px() { return official_front(1.0); }
 Setup official_front_full() { return official_front(0.0); }
 
 struct Result {
@@ -214,6 +216,7 @@ nlohmann::json render_bench(const BenchOptions& opt) {
       fs::exists(shared_dir() / "reference/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf");
   for (const Case& c : {Case{"icub_eyes", icub_eyes, true},
                         Case{"official_front", official_front_lod, have_official},
+                        Case{"official_front_1px", official_front_lod_1px, have_official},
                         Case{"official_front_full", official_front_full, have_official}}) {
     if (!c.available) {
       j[c.name] = {{"skipped", "no " + (shared_dir() / "reference/iCub").string()}};
@@ -247,13 +250,16 @@ nlohmann::json render_bench(const BenchOptions& opt) {
                  {"children_per_setting", 3},
                  {"ok", plain.ok && tuned.ok}};
     if (c.make == official_front_lod) j[c.name]["lod_max_error_px"] = kCameraLodMaxErrorPx;
+    if (c.make == official_front_lod_1px) j[c.name]["lod_max_error_px"] = 1.0;
     j["gl_renderer"] = tuned.renderer;
     j["egl_platform"] = tuned.platform;
   }
   if (j.contains("official_front_full") && j["official_front_full"].contains("stereo_pairs_per_s")) {
     const double full = j["official_front_full"]["stereo_pairs_per_s"];
-    const double lod = j["official_front"]["stereo_pairs_per_s"];
-    j["official_front"]["ratio_to_full_resolution"] = full > 0 ? lod / full : 0.0;
+    for (const char* name : {"official_front", "official_front_1px"}) {
+      const double lod = j[name]["stereo_pairs_per_s"];
+      j[name]["ratio_to_full_resolution"] = full > 0 ? lod / full : 0.0;
+    }
   }
   return j;
 }

@@ -163,6 +163,14 @@ TEST(OfficialMeshes, SimplifiedMeshesKeepSilhouetteDepthAndColours) {
     const ColorImage c1 = target.read_color();
     const DepthImage d1 = target.read_depth();
     const Comparison cmp = compare(c0, d0, c1, d1);
+    lod.scene().lod_max_error_px = 1.0;  // for the record (not the default)
+    renderer.render(lod.scene(), view, target);
+    const std::int64_t lod1_triangles = renderer.stats().triangles;
+    const Comparison cmp1 = compare(c0, d0, target.read_color(), target.read_depth());
+    lod.scene().lod_max_error_px = 0.5;
+    std::cout << what << " at 1 px: " << lod1_triangles << " triangles, mask IoU " << cmp1.iou
+              << ", mean |rgb| difference " << cmp1.mean_rgb_diff << "/255, depth p95 "
+              << cmp1.depth_p95_m * 1e3 << " mm\n";
     std::cout << what << ": " << full_triangles << " -> " << lod_triangles
               << " triangles, robot pixels " << cmp.robot_px << ", mask IoU " << cmp.iou
               << ", mean |rgb| difference " << cmp.mean_rgb_diff << "/255, depth p95 "
