@@ -21,9 +21,9 @@
 //   hidden        string list  bodies not drawn (objects or "<robot>/<link>")
 //   lighting      bool         shade with a directional light (default true); false: flat colours
 //   lod_max_error_px double px levels of detail of robot visual meshes (simplified once, at
-//                              configure, to 0.25, 0.5, 1, 2 and 4 mm): each is drawn at the
-//                              coarsest level whose error is at most this many pixels at its
-//                              nearest depth (default 0.5); 0 = always full resolution
+//                              configure, to 0.25-8 mm in steps of sqrt(2)): each is drawn at
+//                              the coarsest level whose error is at most this many pixels at
+//                              its nearest depth (default 0.5); 0 = always full resolution
 // Output: msgs::Image on <prefix>/<camera>/image ("rgb8") and <prefix>/<camera>/depth
 // ("32FC1", z in m, 0 = background); see engine/bus/msgs/image.h.
 #include <chrono>
