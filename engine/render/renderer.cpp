@@ -103,6 +103,7 @@ struct GpuMesh {
   bool faceted = false;
   Eigen::Vector3f center_G = Eigen::Vector3f::Zero();  // bounding sphere, for view culling
   float radius = 0;
+  Eigen::Vector3f half_extent_G = Eigen::Vector3f::Zero();  // box about center_G, for LOD
 };
 
 
@@ -207,6 +208,7 @@ struct Renderer::Impl {
         hi = hi.cwiseMax(p);
       }
       g.center_G = 0.5f * (lo + hi);
+      g.half_extent_G = 0.5f * (hi - lo);
       for (const Eigen::Vector3f& p : d.positions) {
         g.radius = std::max(g.radius, (p - g.center_G).norm());
       }
@@ -357,7 +359,9 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
       continue;
     }
     // Level of detail: the coarsest within lod_max_error_px at the nearest possible depth.
-    const double z_near = c_C.z() - full->radius;
+    // Nearest possible depth: of the bounding box (tighter than the sphere).
+    const Eigen::Vector3d R_z = X_CG.linear().row(2).transpose();
+    const double z_near = c_C.z() - R_z.cwiseAbs().dot(full->half_extent_G.cast<double>());
     const std::shared_ptr<const MeshData>* mesh = &item.mesh;
     for (auto it = item.levels.rbegin(); it != item.levels.rend() && z_near > 0; ++it) {
       if (it->mesh && !it->mesh->indices.empty() &&

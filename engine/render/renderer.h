@@ -9,7 +9,7 @@
 // for a given driver). Items whose bounding sphere is outside the view pyramid or the
 // clip range are skipped; items with levels of detail are drawn at the coarsest one whose
 // error is at most Scene::lod_max_error_px at the item's nearest possible depth (bounding
-// sphere). Meshes are uploaded on first use and kept while their MeshData lives
+// box). Meshes are uploaded on first use and kept while their MeshData lives
 // (cached by the shared_ptr's object; dropped once the last shared_ptr is gone).
 #pragma once
 

@@ -29,7 +29,8 @@ struct SceneItem {
   std::string name;  ///< e.g. "ball", "icub/l_hand/palm" (for tools and debugging)
   std::shared_ptr<const MeshData> mesh;
   /// Levels of detail, by increasing max_error_m (may be empty): the renderer draws the
-  /// coarsest whose error, seen at the item's nearest possible depth, is at most
+  /// coarsest whose error, seen at the item's nearest possible depth (of the mesh's
+  /// bounding box), is at most
   /// Scene::lod_max_error_px pixels, else `mesh`.
   std::vector<MeshLevel> levels;
   Pose X_WG = Pose::Identity();
