@@ -331,13 +331,6 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
   Eigen::Matrix4f P = view.intrinsics.gl_projection();
   if (flip_y) P.row(1) *= -1.0f;
   const Pose X_CW = view.X_WC.inverse();
-<<<<<<< HEAD
-  const Vec3 l_C = (X_CW.linear() * scene.light.direction_W).normalized();
-  glUniform3f(im.u_light_C, static_cast<float>(l_C.x()), static_cast<float>(l_C.y()),
-              static_cast<float>(l_C.z()));
-  glUniform1f(im.u_ambient, scene.light.ambient);
-  glUniform1f(im.u_diffuse, scene.light.diffuse);
-=======
   const Eigen::Vector3f l_C = (X_CW.linear() * scene.light.direction_W).normalized().cast<float>();
   for (auto& row : im.programs) {
     for (const Program& p : row) {
@@ -346,11 +339,9 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
       glUniform3f(p.u_light_C, l_C.x(), l_C.y(), l_C.z());
       glUniform1f(p.u_ambient, scene.light.ambient);
       glUniform1f(p.u_diffuse, scene.light.diffuse);
-      glUniform1i(p.u_lighting, scene.lighting ? 1 : 0);
     }
   }
   const Program* current = nullptr;
->>>>>>> renderperf
   stats_.items = 0;
   stats_.culled = 0;
   stats_.coarser = 0;
@@ -393,12 +384,7 @@ void Renderer::draw(const Scene& scene, const CameraView& view, bool flip_y, boo
     }
     glUniform4f(p.u_rgba, item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
     glBindVertexArray(g.vao);
-<<<<<<< HEAD
-    if (!g.coloured) glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
-    glUniform1i(im.u_faceted, g.faceted ? 1 : 0);
-    glUniform1i(im.u_lighting, scene.lighting && item.lit ? 1 : 0);
-=======
->>>>>>> renderperf
+    glUniform1i(p.u_lighting, scene.lighting && item.lit ? 1 : 0);  // taxel markers are unlit
     glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
     ++stats_.items;
     stats_.triangles += g.count / 3;
