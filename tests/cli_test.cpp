@@ -25,6 +25,8 @@ fs::path fresh_dir(const std::string& name) {
 nlohmann::json without_wall_clock(nlohmann::json j) {
   j.erase("wall_time_s");
   j.erase("realtime_factor");
+  j.erase("cpu_time_s");
+  j.erase("cpu_realtime_factor");
   return j;
 }
 
