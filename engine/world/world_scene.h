@@ -6,10 +6,14 @@
 // Colours of robot visuals: a mesh's per-vertex colours when it has them, else the URDF
 // material colour, else the mesh file's diffuse colour, else grey (0.7).
 //
+// Robot visual meshes may get coarser levels of detail at build
+// (WorldSceneOptions::mesh_lod_errors_m), drawn where their error is under a pixel budget.
+//
 // update() before each render: new and removed objects are picked up, every pose is
 // refreshed. Meshes are built once and shared (their GPU copies are reused across updates).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -26,6 +30,19 @@ struct WorldSceneOptions {
   bool robots = true;
   /// Bodies (objects or "<robot>/<link>") not drawn.
   std::vector<std::string> hidden;
+  /// Levels of detail of robot visual meshes (m, ascending): each mesh is simplified once,
+  /// at build, to within each of these errors (render::simplify_mesh_levels); the renderer
+  /// picks one per view (render::Scene::lod_max_error_px). Empty: full resolution only.
+  /// Primitives are never simplified.
+  std::vector<double> mesh_lod_errors_m;
+
+  /// The cameras' ladder: 0.25 to 8 mm in steps of sqrt(2) (a level's error is within a
+  /// factor sqrt(2) of any budget in that range).
+  static std::vector<double> camera_lod_errors_m() {
+    std::vector<double> e;
+    for (int k = 0; k <= 10; ++k) e.push_back(0.00025 * std::pow(2.0, 0.5 * k));
+    return e;
+  }
 };
 
 class WorldScene {
@@ -52,6 +69,8 @@ class WorldScene {
   void rebuild(const PhysicsWorld& world);
   std::shared_ptr<const render::MeshData> primitive(const std::string& key,
                                                     const std::function<render::MeshData()>& make);
+  const std::vector<render::MeshLevel>& levels_of(const std::string& key,
+                                                  const std::shared_ptr<const render::MeshData>& mesh);
 
   WorldSceneOptions options_;
   render::Scene scene_;
@@ -59,6 +78,7 @@ class WorldScene {
   std::vector<BodyId> object_ids_;  // objects in the scene, ascending
   std::vector<std::string> robot_names_;
   std::map<std::string, std::shared_ptr<const render::MeshData>> meshes_;
+  std::map<std::string, std::vector<render::MeshLevel>> levels_;  // of meshes_ entries
   bool built_ = false;
 };
 
