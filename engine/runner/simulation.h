@@ -46,8 +46,11 @@ class Simulation {
   void finish();
 
   /// summary.json content: world, seed, steps, sim_time_s, wall_time_s, realtime_factor,
+  /// cpu_time_s, cpu_realtime_factor, the scenario statistics (scenario_summary.h),
   /// plugins.<instance>: {type, rate_hz, pre_steps, post_steps, params, ...summary()}.
   nlohmann::json summary() const;
+  /// CPU time of the thread that ran the steps of every run() so far (s).
+  double cpu_time_s() const { return cpu_time_s_; }
 
   bus::Bus& bus() { return bus_; }
   world::PhysicsWorld& world() { return *world_; }

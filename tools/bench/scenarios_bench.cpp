@@ -1,8 +1,6 @@
 // periskin bench scenarios: how many times faster than real time the paper's scenario worlds
 // run on one core (simulated time over the stepping thread's CPU time), each against the
 // same world with its plugins removed — the robot's physics alone — in the same run.
-#include <time.h>
-
 #include <filesystem>
 
 #include "engine/runner/simulation.h"
@@ -13,19 +11,12 @@
 namespace periskin::bench {
 namespace {
 
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 /// CPU seconds of the steps of `sim_s` simulated seconds (configure excluded).
 double cpu_seconds(world::WorldSpec spec, double sim_s) {
   const auto out = std::filesystem::temp_directory_path() / ("periskin_bench_scenarios_" + spec.name);
   runner::Simulation sim(std::move(spec), out);
-  const double t0 = thread_cpu_s();
   sim.run(sim_s);
-  return thread_cpu_s() - t0;
+  return sim.cpu_time_s();
 }
 
 nlohmann::json bench_scenarios(const BenchOptions& opt) {
